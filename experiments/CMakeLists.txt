@@ -1,0 +1,1 @@
+# The objik CLI and the experiment drivers.

@@ -1,0 +1,58 @@
+// The character interface of SPEC §1 (the thesis's IKCharBase): everything the
+// IK layer knows about a skeleton. A host (MuJoCo in sim/, a game engine
+// elsewhere) implements it.
+#ifndef OBJIK_IK_CHARACTER_H_
+#define OBJIK_IK_CHARACTER_H_
+
+#include <string>
+
+#include "objik/ik/types.h"
+
+namespace objik::ik {
+
+// A skeleton the IK layer can read and drive. Bone ids are dense in
+// [0, BoneCount()). All positions and rotations are in the world frame unless
+// the name says otherwise.
+class Character {
+ public:
+  virtual ~Character() = default;
+
+  // Number of bones; ids are 0 .. BoneCount() - 1.
+  virtual int BoneCount() const = 0;
+  // Human-readable bone name (for reports and JSON; never used for logic).
+  virtual std::string BoneName(BoneId bone) const = 0;
+
+  // World position of the bone's origin (its joint) [m].
+  virtual Vec3 BonePosition(BoneId bone) const = 0;
+  // World rotation of the bone frame.
+  virtual Quat BoneRotation(BoneId bone) const = 0;
+  // Bone length [m]: origin to the first child's origin; for a leaf bone, the
+  // extent of its geometry along the direction from its parent.
+  virtual double BoneLength(BoneId bone) const = 0;
+
+  // World pose of the character as a whole (its root frame).
+  virtual Vec3 Position() const = 0;
+  virtual Quat Rotation() const = 0;
+
+  // The hierarchy: root bone, children of a bone in a stable order.
+  virtual BoneId RootBone() const = 0;
+  virtual int ChildCount(BoneId bone) const = 0;
+  virtual BoneId Child(BoneId bone, int index) const = 0;
+  // Parent of a bone; kNoBone for the root.
+  virtual BoneId Parent(BoneId bone) const = 0;
+
+  // The one output (SPEC §1): sets a bone's rotation relative to its parent
+  // bone's frame (the parent-local rotation, as in Cal3D), with weight 1 so it
+  // overrides the animation. `translation_P` is the bone origin in the parent
+  // frame; hosts whose joints cannot translate ignore it. `flag` and `arm` say
+  // which part of which arm the bone belongs to.
+  virtual void SetBone(BoneId bone, const Vec3& translation_P,
+                       const Quat& rotation_P, BoneFlag flag, Arm arm) = 0;
+
+  // Called once before the bones of a frame are sent (optional).
+  virtual void StartFrame() {}
+};
+
+}  // namespace objik::ik
+
+#endif  // OBJIK_IK_CHARACTER_H_
