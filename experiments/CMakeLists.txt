@@ -1,1 +1,25 @@
-# The objik CLI and the experiment drivers.
+# The objik CLI (build/bin/objik) and the experiment drivers.
+find_package(CLI11 REQUIRED)
+
+file(GLOB OBJIK_CLI_SOURCES CONFIGURE_DEPENDS src/*.cc)
+list(REMOVE_ITEM OBJIK_CLI_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/src/main.cc)
+if(NOT TARGET objik_render)
+  list(REMOVE_ITEM OBJIK_CLI_SOURCES
+    ${CMAKE_CURRENT_SOURCE_DIR}/src/view_command.cc)
+  list(APPEND OBJIK_CLI_SOURCES src/no_viewer/view_unavailable.cc)
+endif()
+add_library(objik_cli ${OBJIK_CLI_SOURCES})
+target_include_directories(objik_cli PUBLIC include)
+target_link_libraries(objik_cli PUBLIC objik_sim PRIVATE CLI11::CLI11)
+if(TARGET objik_render)
+  target_link_libraries(objik_cli PUBLIC objik_render)
+endif()
+
+add_executable(objik src/main.cc)
+target_link_libraries(objik PRIVATE objik_cli)
+
+if(OBJIK_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_executable(objik_bench bench/objik_bench.cc)
+  target_link_libraries(objik_bench PRIVATE objik_sim benchmark::benchmark)
+endif()

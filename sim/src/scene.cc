@@ -86,10 +86,19 @@ Scene Scene::FromString(std::string_view xml, const std::string& name,
 
 void Scene::Reset() {
   mj_resetData(model_.get(), data_.get());
-  mj_forward(model_.get(), data_.get());
+  Forward();
 }
 
-void Scene::Forward() { mj_forward(model_.get(), data_.get()); }
+void Scene::Forward() {
+  mj_forward(model_.get(), data_.get());
+  poses_dirty_ = false;
+}
+
+void Scene::RefreshPoses() {
+  if (!poses_dirty_) return;
+  mj_kinematics(model_.get(), data_.get());
+  poses_dirty_ = false;
+}
 
 int Scene::IdOrThrow(mjtObj type, const char* kind,
                      const std::string& name) const {

@@ -44,6 +44,10 @@ class Scene {
   void Reset();
   // mj_forward.
   void Forward();
+  // Poses (xpos, xquat) are stale after a qpos write: InvalidatePoses() says
+  // so, RefreshPoses() runs mj_kinematics only when needed.
+  void InvalidatePoses() { poses_dirty_ = true; }
+  void RefreshPoses();
 
   // Id of a named element; throws SceneError "scene '<file>': no body
   // 'name'" when it does not exist.
@@ -75,6 +79,7 @@ class Scene {
   std::unique_ptr<mjModel, ModelDeleter> model_;
   std::unique_ptr<mjData, DataDeleter> data_;
   std::string path_;
+  bool poses_dirty_ = false;
 };
 
 }  // namespace objik::sim

@@ -1,0 +1,99 @@
+#include "objik/exp/cli.h"
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <vector>
+
+#include "commands.h"
+
+namespace objik::exp {
+namespace {
+
+const std::vector<std::string> kModes = {"kinematic", "dynamic"};
+const std::vector<std::string> kMethods = {"analytic", "ccd", "fabrik", "dls"};
+const std::vector<std::string> kExperiments = {"reach", "jitter", "track",
+                                               "catch", "demo",   "all"};
+
+void AddView(CLI::App& app, ViewArgs* args) {
+  CLI::App* view = app.add_subcommand("view", "Open the viewer on a scene");
+  view->add_option("scene", args->scene, "MJCF scene file")
+      ->default_str(args->scene);
+  view->add_option("--character", args->character, "character root body");
+  view->add_option("--mode", args->mode, "kinematic | dynamic")
+      ->check(CLI::IsMember(kModes));
+  view->add_flag("--headless", args->headless, "render offscreen, no window");
+  view->add_option("--frames", args->frames,
+                   "frames to show (0: until the window closes; headless: the initial state)")
+      ->check(CLI::NonNegativeNumber);
+  view->add_option("--width", args->width, "image width [px]")
+      ->check(CLI::Range(16, 7680));
+  view->add_option("--height", args->height, "image height [px]")
+      ->check(CLI::Range(16, 4320));
+  view->add_option("--screenshot", args->screenshot, "write the last frame (PNG)");
+  view->add_option("--record", args->record, "write all frames (MP4, ffmpeg)");
+  view->add_option("--script", args->script, "timed interaction commands");
+  view->add_option("--clip", args->clip, "animation clip to play ('' = none)");
+}
+
+void AddIdentify(CLI::App& app, IdentifyArgs* args) {
+  CLI::App* identify =
+      app.add_subcommand("identify", "Identify the skeletons of a scene (SPEC §3)");
+  identify->add_option("scene", args->scene, "MJCF scene file")->required();
+  identify->add_option("--character", args->character, "character root body");
+  identify->add_flag("--json", args->json, "print JSON (CONTRACT.md)");
+}
+
+void AddRun(CLI::App& app, RunArgs* args) {
+  CLI::App* run = app.add_subcommand("run", "Run an experiment");
+  run->add_option("experiment", args->experiment, "reach | jitter | track | catch | demo | all")
+      ->required()
+      ->check(CLI::IsMember(kExperiments));
+  run->add_option("--scene", args->scene, "MJCF scene file");
+  run->add_option("--seed", args->seed, "random seed");
+  run->add_option("--trials", args->trials, "number of trials")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--out", args->out, "output folder");
+  run->add_option("--mode", args->mode, "kinematic | dynamic")
+      ->check(CLI::IsMember(kModes));
+  run->add_option("--method", args->method, "analytic | ccd | fabrik | dls")
+      ->check(CLI::IsMember(kMethods));
+}
+
+}  // namespace
+
+int RunCli(int argc, const char* const* argv, std::ostream& out,
+           std::ostream& err) {
+  CLI::App app{"objik: object-based IK on a MuJoCo humanoid", "objik"};
+  app.require_subcommand(1);
+  ViewArgs view;
+  view.scene = DefaultScenePath();
+  IdentifyArgs identify;
+  RunArgs run;
+  run.scene = DefaultScenePath();
+  AddView(app, &view);
+  AddIdentify(app, &identify);
+  AddRun(app, &run);
+  app.add_subcommand("list", "List scenes, experiments and clips");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e, out, err);  // help of the subcommand asked about
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e, out, err);
+  } catch (const CLI::ParseError& e) {
+    err << "objik: " << e.what() << " (see objik --help)\n";
+    return kExitUsageError;
+  }
+  try {
+    if (app.got_subcommand("view")) return RunView(view, out, err);
+    if (app.got_subcommand("identify")) return RunIdentify(identify, out, err);
+    if (app.got_subcommand("run")) return RunExperiment(run, out, err);
+    return RunList(out);
+  } catch (const std::exception& e) {
+    err << "objik: " << e.what() << "\n";
+    return kExitRuntimeError;
+  }
+}
+
+}  // namespace objik::exp

@@ -1,0 +1,55 @@
+// The subcommands of `objik`; each returns an exit code and may throw
+// SceneError / std::runtime_error, which RunCli reports in one line.
+#ifndef OBJIK_EXP_SRC_COMMANDS_H_
+#define OBJIK_EXP_SRC_COMMANDS_H_
+
+#include <ostream>
+#include <string>
+
+namespace objik::exp {
+
+// `objik view`.
+struct ViewArgs {
+  std::string scene;
+  std::string character;
+  std::string mode = "kinematic";
+  bool headless = false;
+  int frames = 0;
+  int width = 1280;
+  int height = 720;
+  std::string screenshot;
+  std::string record;
+  std::string script;
+  std::string clip = "idle";
+};
+int RunView(const ViewArgs& args, std::ostream& out, std::ostream& err);
+
+// `objik identify`.
+struct IdentifyArgs {
+  std::string scene;
+  std::string character;
+  bool json = false;
+};
+int RunIdentify(const IdentifyArgs& args, std::ostream& out, std::ostream& err);
+
+// `objik run`.
+struct RunArgs {
+  std::string experiment;
+  std::string scene;
+  int seed = 1;
+  int trials = 0;  // 0 = the experiment's default
+  std::string out = "results/latest";
+  std::string mode = "kinematic";
+  std::string method = "analytic";
+};
+int RunExperiment(const RunArgs& args, std::ostream& out, std::ostream& err);
+
+// `objik list`.
+int RunList(std::ostream& out);
+
+// The scene `make view` and the experiments use by default.
+std::string DefaultScenePath();
+
+}  // namespace objik::exp
+
+#endif  // OBJIK_EXP_SRC_COMMANDS_H_

@@ -1,0 +1,90 @@
+// `objik list` and the stand-ins for commands that later issues implement.
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <vector>
+
+#include "commands.h"
+#include "objik/exp/cli.h"
+#include "objik/sim/scene.h"
+#include "objik/sim/world.h"
+
+namespace objik::exp {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> FilesIn(const fs::path& dir, const std::string& ext) {
+  std::vector<std::string> names;
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return names;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
+    if (entry.path().extension() == ext) {
+      names.push_back(entry.path().filename().string());
+    }
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+fs::path SourceDir() { return fs::path(OBJIK_SOURCE_DIR); }
+
+// A loadable scene has a <worldbody>; fragments meant for <include> do not.
+bool IsScene(const fs::path& path) {
+  std::ifstream file(path);
+  const std::string text((std::istreambuf_iterator<char>(file)),
+                         std::istreambuf_iterator<char>());
+  return text.find("<worldbody") != std::string::npos;
+}
+
+}  // namespace
+
+std::string DefaultScenePath() {
+  return (SourceDir() / "scenes" / "table.xml").string();
+}
+
+int RunList(std::ostream& out) {
+  out << "scenes (" << (SourceDir() / "scenes").string() << "):\n";
+  for (const std::string& name : FilesIn(SourceDir() / "scenes", ".xml")) {
+    if (IsScene(SourceDir() / "scenes" / name)) out << "  scenes/" << name << "\n";
+  }
+  out << "clips (scenes/clips):\n";
+  for (const std::string& name :
+       FilesIn(SourceDir() / "scenes" / "clips", ".clip")) {
+    out << "  " << fs::path(name).stem().string() << "\n";
+  }
+  out << "experiments:\n"
+         "  reach, jitter, track, catch, demo, all"
+         "  (not implemented yet: they arrive with issue 5)\n"
+         "demo scenarios:\n"
+         "  none yet (issue 4 brings the interactions they use)\n";
+  return kExitOk;
+}
+
+int RunIdentify(const IdentifyArgs& args, std::ostream&, std::ostream& err) {
+  // load first, so a bad scene is reported as such
+  sim::Scene scene = sim::Scene::FromFile(args.scene);
+  err << "objik identify: skeleton identification (SPEC §3) is not "
+         "implemented yet (issue 3); scene '"
+      << args.scene << "' loads, with "
+      << sim::FindCharacterRoots(scene).size() << " candidate character(s)\n";
+  return kExitRuntimeError;
+}
+
+int RunExperiment(const RunArgs& args, std::ostream& out, std::ostream& err) {
+  sim::Scene scene = sim::Scene::FromFile(args.scene);
+  if (args.experiment == "all") {
+    out << "objik run all: 0 of 5 experiments are implemented yet (reach, "
+           "jitter, track, catch and demo arrive with issue 5); nothing was "
+           "run and nothing written to '"
+        << args.out << "'\n";
+    return kExitOk;
+  }
+  err << "objik run " << args.experiment
+      << ": not implemented yet (issue 5); scene '" << scene.path()
+      << "' loads\n";
+  return kExitRuntimeError;
+}
+
+}  // namespace objik::exp

@@ -1,0 +1,45 @@
+// Best-fitting angles of a chain of 1-3 hinges for a target rotation.
+#ifndef OBJIK_SIM_HINGE_FIT_H_
+#define OBJIK_SIM_HINGE_FIT_H_
+
+#include <vector>
+
+#include "objik/ik/types.h"
+
+namespace objik::sim {
+
+// One hinge of a body's joint chain, applied in order (MuJoCo semantics: the
+// body rotation is R = Rot(a_0, θ_0) · Rot(a_1, θ_1) · ..., each axis in the
+// frame left by the previous hinges).
+struct Hinge {
+  ik::Vec3 axis{0, 0, 1};  // unit axis
+  double lower = -1e9;      // angle limits [rad]
+  double upper = 1e9;
+};
+
+// Result of FitHinges.
+struct HingeFitResult {
+  std::vector<double> angles;  // one per hinge [rad], within the limits
+  double error_rad = 0;        // angle of R(angles)^-1 · target
+};
+
+// Finds the angles whose rotation is closest (geodesic angle) to `target`,
+// clamped to each hinge's limits, by projected damped Gauss-Newton starting
+// from `start` (the current angles, for continuity), and also from zero when
+// that does not reach the target. One hinge is solved in closed form (the
+// twist of `target` about the axis, clamped). Exact (error < 1e-9) whenever
+// the target is reachable by three independent axes within the limits.
+HingeFitResult FitHinges(const std::vector<Hinge>& hinges,
+                         const ik::Quat& target,
+                         const std::vector<double>& start);
+
+// Rotation of a hinge chain at the given angles.
+ik::Quat HingeRotation(const std::vector<Hinge>& hinges,
+                       const std::vector<double>& angles);
+
+// Geodesic angle between two rotations [rad], in [0, pi].
+double RotationAngle(const ik::Quat& a, const ik::Quat& b);
+
+}  // namespace objik::sim
+
+#endif  // OBJIK_SIM_HINGE_FIT_H_

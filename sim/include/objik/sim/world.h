@@ -1,0 +1,81 @@
+// A scene with its characters, objects, clips and stepper, ready to run.
+#ifndef OBJIK_SIM_WORLD_H_
+#define OBJIK_SIM_WORLD_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "objik/sim/animation_clip.h"
+#include "objik/sim/clip_player.h"
+#include "objik/sim/mujoco_character.h"
+#include "objik/sim/mujoco_object.h"
+#include "objik/sim/scene.h"
+#include "objik/sim/stepper.h"
+
+namespace objik::sim {
+
+// How to set a world up.
+struct WorldOptions {
+  std::string character;  // root body name; "" = every character found
+  DriveMode mode = DriveMode::kKinematic;
+  // Folder of *.clip files; "" = the `clips` folder beside the scene file.
+  std::string clip_dir;
+};
+
+// Root bodies of the characters of a scene: children of the world body whose
+// subtree has at least kMinCharacterBodies bodies and no grip site. (Issue 3
+// replaces this with skeleton identification, SPEC §3.)
+inline constexpr int kMinCharacterBodies = 8;
+std::vector<std::string> FindCharacterRoots(const Scene& scene);
+
+// Owns the scene and everything that runs on it. Not movable (adapters keep
+// pointers into it); use through std::unique_ptr.
+class World {
+ public:
+  // Loads a scene file. Throws SceneError (bad file, unknown --character,
+  // bad grip site, bad clip file: the message names it).
+  static std::unique_ptr<World> Load(const std::string& path,
+                                     const WorldOptions& options = {});
+  // Builds on an already loaded scene.
+  World(Scene scene, const WorldOptions& options);
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  Scene& scene() { return scene_; }
+  Stepper& stepper() { return stepper_; }
+  const std::vector<std::unique_ptr<MujocoCharacter>>& characters() const {
+    return characters_;
+  }
+  const std::vector<std::unique_ptr<MujocoObject>>& objects() const {
+    return objects_;
+  }
+  // The clip player of character i.
+  ClipPlayer& player(int i) { return *players_[i]; }
+  // The clips that fit this scene's joints, by name (nullptr if none).
+  const AnimationClip* FindClip(const std::string& name) const;
+  const std::vector<AnimationClip>& clips() const { return clips_; }
+  // Clip files in the clip folder that do not fit this scene, each with
+  // the reason (e.g. a joint this scene does not have).
+  const std::vector<std::string>& skipped_clips() const { return skipped_; }
+  // The object whose body is `body`, or nullptr.
+  MujocoObject* ObjectOfBody(int body) const;
+
+  // Resets the simulation and the players (the viewer's backspace).
+  void Reset();
+
+ private:
+  void LoadClips(const std::string& dir);
+
+  Scene scene_;
+  Stepper stepper_;
+  std::vector<std::unique_ptr<MujocoCharacter>> characters_;
+  std::vector<std::unique_ptr<ClipPlayer>> players_;
+  std::vector<std::unique_ptr<MujocoObject>> objects_;
+  std::vector<AnimationClip> clips_;
+  std::vector<std::string> skipped_;
+};
+
+}  // namespace objik::sim
+
+#endif  // OBJIK_SIM_WORLD_H_

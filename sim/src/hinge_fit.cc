@@ -1,0 +1,105 @@
+#include "objik/sim/hinge_fit.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+namespace objik::sim {
+namespace {
+
+constexpr int kMaxIterations = 100;
+constexpr double kDamping = 1e-9;
+constexpr double kTolerance = 1e-13;
+
+// Rotation vector (axis * angle) of a unit quaternion, shortest way round.
+ik::Vec3 Log(ik::Quat q) {
+  if (q.w < 0) q = -q;
+  ik::Vec3 v(q.x, q.y, q.z);
+  double s = glm::length(v);
+  if (s < 1e-15) return 2.0 * v;
+  return v * (2.0 * std::atan2(s, q.w) / s);
+}
+
+double Clamp(double value, const Hinge& hinge) {
+  return std::clamp(value, hinge.lower, hinge.upper);
+}
+
+// Closed form for one hinge: the twist of `target` about the axis.
+HingeFitResult FitOne(const Hinge& hinge, const ik::Quat& target) {
+  double along = glm::dot(ik::Vec3(target.x, target.y, target.z), hinge.axis);
+  double angle = 2.0 * std::atan2(along, target.w);
+  if (angle > M_PI) angle -= 2 * M_PI;
+  if (angle < -M_PI) angle += 2 * M_PI;
+  HingeFitResult result;
+  result.angles = {Clamp(angle, hinge)};
+  result.error_rad = RotationAngle(HingeRotation({hinge}, result.angles), target);
+  return result;
+}
+
+// Projected Gauss-Newton on the body-frame rotation error.
+HingeFitResult Refine(const std::vector<Hinge>& hinges, const ik::Quat& target,
+                      std::vector<double> angles) {
+  const int n = static_cast<int>(hinges.size());
+  for (int k = 0; k < n; ++k) angles[k] = Clamp(angles[k], hinges[k]);
+  for (int iter = 0; iter < kMaxIterations; ++iter) {
+    ik::Quat current = HingeRotation(hinges, angles);
+    ik::Vec3 error = Log(glm::conjugate(current) * target);
+    if (glm::dot(error, error) < kTolerance * kTolerance) break;
+    // column k: axis k expressed in the final body frame
+    Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian(3, n);
+    ik::Quat after(1, 0, 0, 0);
+    for (int k = n - 1; k >= 0; --k) {
+      ik::Vec3 column = glm::conjugate(after) * hinges[k].axis;
+      jacobian.col(k) << column.x, column.y, column.z;
+      after = glm::angleAxis(angles[k], hinges[k].axis) * after;
+    }
+    Eigen::MatrixXd normal = jacobian.transpose() * jacobian;
+    normal.diagonal().array() += kDamping;
+    Eigen::VectorXd step = normal.ldlt().solve(
+        jacobian.transpose() * Eigen::Vector3d(error.x, error.y, error.z));
+    double moved = 0;
+    for (int k = 0; k < n; ++k) {
+      double next = Clamp(angles[k] + step[k], hinges[k]);
+      moved += std::abs(next - angles[k]);
+      angles[k] = next;
+    }
+    if (moved < kTolerance) break;
+  }
+  HingeFitResult result;
+  result.error_rad = RotationAngle(HingeRotation(hinges, angles), target);
+  result.angles = std::move(angles);
+  return result;
+}
+
+}  // namespace
+
+ik::Quat HingeRotation(const std::vector<Hinge>& hinges,
+                       const std::vector<double>& angles) {
+  ik::Quat rotation(1, 0, 0, 0);
+  for (size_t k = 0; k < hinges.size(); ++k) {
+    rotation = rotation * glm::angleAxis(angles[k], hinges[k].axis);
+  }
+  return rotation;
+}
+
+double RotationAngle(const ik::Quat& a, const ik::Quat& b) {
+  return glm::length(Log(glm::conjugate(a) * b));
+}
+
+HingeFitResult FitHinges(const std::vector<Hinge>& hinges,
+                         const ik::Quat& target,
+                         const std::vector<double>& start) {
+  if (hinges.empty()) return {{}, RotationAngle(ik::Quat(1, 0, 0, 0), target)};
+  if (hinges.size() == 1) return FitOne(hinges[0], target);
+  std::vector<double> begin = start;
+  begin.resize(hinges.size(), 0.0);
+  HingeFitResult best = Refine(hinges, target, begin);
+  if (best.error_rad > 1e-9) {
+    HingeFitResult from_zero =
+        Refine(hinges, target, std::vector<double>(hinges.size(), 0.0));
+    if (from_zero.error_rad < best.error_rad) best = std::move(from_zero);
+  }
+  return best;
+}
+
+}  // namespace objik::sim

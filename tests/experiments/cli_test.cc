@@ -1,0 +1,139 @@
+#include "objik/exp/cli.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace objik::exp {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Result {
+  int code;
+  std::string out;
+  std::string err;
+};
+
+Result Objik(std::vector<std::string> args) {
+  args.insert(args.begin(), "objik");
+  std::vector<const char*> argv;
+  for (const std::string& arg : args) argv.push_back(arg.c_str());
+  std::ostringstream out, err;
+  const int code = RunCli(static_cast<int>(argv.size()), argv.data(), out, err);
+  return {code, out.str(), err.str()};
+}
+
+std::string Source(const std::string& relative) {
+  return std::string(OBJIK_SOURCE_DIR) + "/" + relative;
+}
+
+// A scene file in a fresh temporary folder.
+std::string WriteScene(const std::string& name, const std::string& text) {
+  const fs::path dir = fs::temp_directory_path() / "objik_cli_test";
+  fs::create_directories(dir);
+  const fs::path path = dir / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+bool OneLine(const std::string& text) {
+  return !text.empty() && text.find('\n') == text.size() - 1;
+}
+
+TEST(Cli, HelpListsTheSubcommands) {
+  Result r = Objik({"--help"});
+  EXPECT_EQ(r.code, kExitOk);
+  for (const char* sub : {"view", "identify", "run", "list"}) {
+    EXPECT_NE(r.out.find(sub), std::string::npos) << sub;
+  }
+}
+
+TEST(Cli, SubcommandHelpIsTheSubcommands) {
+  Result r = Objik({"view", "--help"});
+  EXPECT_EQ(r.code, kExitOk);
+  EXPECT_NE(r.out.find("--headless"), std::string::npos) << r.out;
+}
+
+TEST(Cli, UsageErrorsExitWithTwoAndOneLine) {
+  for (const std::vector<std::string>& args :
+       std::vector<std::vector<std::string>>{
+           {}, {"bogus"}, {"view", "--frames", "-3"},
+           {"run", "sprint"}, {"run", "reach", "--mode", "fast"}}) {
+    Result r = Objik(args);
+    EXPECT_EQ(r.code, kExitUsageError) << r.err;
+    EXPECT_TRUE(OneLine(r.err)) << r.err;
+  }
+}
+
+TEST(Cli, UnknownScenePathIsARuntimeErrorNamingIt) {
+  Result r = Objik({"view", "/no/such/scene.xml", "--headless"});
+  EXPECT_EQ(r.code, kExitRuntimeError);
+  EXPECT_NE(r.err.find("scene '/no/such/scene.xml': file not found"),
+            std::string::npos)
+      << r.err;
+  EXPECT_TRUE(OneLine(r.err)) << r.err;
+}
+
+TEST(Cli, MalformedSceneIsARuntimeErrorWithTheParserMessage) {
+  const std::string path = WriteScene("broken.xml", "<mujoco><worldbody><body>");
+  Result r = Objik({"run", "all", "--scene", path});
+  EXPECT_EQ(r.code, kExitRuntimeError);
+  EXPECT_NE(r.err.find("scene '" + path + "'"), std::string::npos) << r.err;
+}
+
+TEST(Cli, ZeroSizeGripSiteIsARuntimeErrorNamingTheSite) {
+  const std::string path = WriteScene("zero_grip.xml", R"(
+<mujoco><worldbody><body name="ball"><freejoint/><geom size="0.04"/>
+  <site name="grip_ball" type="sphere" size="0"/></body></worldbody></mujoco>)");
+  Result r = Objik({"view", path, "--headless"});
+  EXPECT_EQ(r.code, kExitRuntimeError);
+  EXPECT_NE(r.err.find("grip_ball"), std::string::npos) << r.err;
+}
+
+TEST(Cli, CommandsOfLaterIssuesSaySoAndFail) {
+  Result identify = Objik({"identify", Source("scenes/table.xml")});
+  EXPECT_EQ(identify.code, kExitRuntimeError);
+  EXPECT_NE(identify.err.find("not implemented yet"), std::string::npos);
+  Result reach = Objik({"run", "reach"});
+  EXPECT_EQ(reach.code, kExitRuntimeError);
+  EXPECT_NE(reach.err.find("not implemented yet"), std::string::npos);
+  Result script = Objik({"view", "--headless", "--script", "x.txt"});
+  EXPECT_EQ(script.code, kExitRuntimeError);
+}
+
+TEST(Cli, RunAllSaysNothingIsImplementedYet) {
+  Result r = Objik({"run", "all"});
+  EXPECT_EQ(r.code, kExitOk);
+  EXPECT_NE(r.out.find("0 of 5 experiments"), std::string::npos) << r.out;
+}
+
+TEST(Cli, ListShowsScenesAndClips) {
+  Result r = Objik({"list"});
+  EXPECT_EQ(r.code, kExitOk);
+  EXPECT_NE(r.out.find("scenes/table.xml"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("idle"), std::string::npos) << r.out;
+}
+
+// CONTRACT.md: the headless screenshot works with DISPLAY unset.
+TEST(Cli, HeadlessScreenshotWorksWithoutDisplay) {
+  unsetenv("DISPLAY");
+  const fs::path png = fs::temp_directory_path() / "objik_cli_test" / "x.png";
+  fs::create_directories(png.parent_path());
+  fs::remove(png);
+  Result r = Objik({"view", Source("scenes/table.xml"), "--headless", "--frames",
+                  "30", "--width", "320", "--height", "180", "--screenshot",
+                  png.string()});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  ASSERT_TRUE(fs::exists(png));
+  // a blank 320x180 PNG compresses to about 1 kB; the rendered scene does not
+  EXPECT_GT(fs::file_size(png), 10000u);
+}
+
+}  // namespace
+}  // namespace objik::exp

@@ -1,0 +1,69 @@
+#include "objik/sim/hinge_fit.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+namespace objik::sim {
+namespace {
+
+std::vector<Hinge> ThreeAxes() {
+  return {{{1, 0, 0}, -3, 3}, {{0, 1, 0}, -1.5, 1.5}, {{0, 0, 1}, -3, 3}};
+}
+
+TEST(FitHinges, RecoversReachableRotationsOfThreeAxesExactly) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> angle(-1.4, 1.4);
+  const std::vector<Hinge> hinges = ThreeAxes();
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<double> truth = {angle(rng), angle(rng), angle(rng)};
+    ik::Quat target = HingeRotation(hinges, truth);
+    HingeFitResult fit = FitHinges(hinges, target, {0, 0, 0});
+    EXPECT_LT(fit.error_rad, 1e-9) << "trial " << trial;
+    EXPECT_LT(RotationAngle(HingeRotation(hinges, fit.angles), target), 1e-9);
+  }
+}
+
+TEST(FitHinges, SkewAxesAreRecoveredToo) {
+  const std::vector<Hinge> hinges = {
+      {glm::normalize(ik::Vec3(1, 0.3, 0)), -2, 2},
+      {glm::normalize(ik::Vec3(0, 1, 0.5)), -2, 2},
+      {glm::normalize(ik::Vec3(0.2, -0.4, 1)), -2, 2}};
+  const std::vector<double> truth = {0.4, -0.9, 1.1};
+  HingeFitResult fit = FitHinges(hinges, HingeRotation(hinges, truth), {});
+  EXPECT_LT(fit.error_rad, 1e-9);
+}
+
+TEST(FitHinges, OneHingeTakesTheTwistAboutItsAxis) {
+  const Hinge hinge{{0, 0, 1}, -3, 3};
+  // a rotation with 0.7 rad about z and a 0.3 rad swing about x
+  ik::Quat target = glm::angleAxis(0.7, ik::Vec3(0, 0, 1)) *
+                    glm::angleAxis(0.3, ik::Vec3(1, 0, 0));
+  HingeFitResult fit = FitHinges({hinge}, target, {0});
+  ASSERT_EQ(fit.angles.size(), 1u);
+  // the best fit: no nearby angle is closer to the target
+  for (double delta : {-1e-4, 1e-4}) {
+    double nearby =
+        RotationAngle(HingeRotation({hinge}, {fit.angles[0] + delta}), target);
+    EXPECT_GE(nearby, fit.error_rad);
+  }
+  EXPECT_NEAR(fit.error_rad, 0.3, 0.01);
+}
+
+TEST(FitHinges, ClampsToTheRange) {
+  std::vector<Hinge> hinges = ThreeAxes();
+  hinges[1].upper = 0.5;
+  const std::vector<double> truth = {0.2, 1.2, -0.3};
+  HingeFitResult fit = FitHinges(hinges, HingeRotation(hinges, truth), {});
+  EXPECT_LE(fit.angles[1], 0.5 + 1e-12);
+  EXPECT_GT(fit.error_rad, 0.1);
+}
+
+TEST(FitHinges, NoHingesReportsTheWholeRotationAsError) {
+  HingeFitResult fit =
+      FitHinges({}, glm::angleAxis(0.5, ik::Vec3(0, 1, 0)), {});
+  EXPECT_NEAR(fit.error_rad, 0.5, 1e-12);
+}
+
+}  // namespace
+}  // namespace objik::sim
