@@ -20,6 +20,7 @@ target_link_libraries(objik PRIVATE objik_cli)
 
 if(OBJIK_BUILD_BENCH)
   find_package(benchmark REQUIRED)
-  add_executable(objik_bench bench/objik_bench.cc)
+  file(GLOB OBJIK_BENCH_SOURCES CONFIGURE_DEPENDS bench/*.cc)
+  add_executable(objik_bench ${OBJIK_BENCH_SOURCES})
   target_link_libraries(objik_bench PRIVATE objik_sim benchmark::benchmark)
 endif()

@@ -1,6 +1,7 @@
 # objik_ik: the method (SPEC §3-§8). GLM and Eigen only; never MuJoCo.
-add_library(objik_ik
-  src/primitive.cc
-)
-target_include_directories(objik_ik PUBLIC include)
+file(GLOB OBJIK_IK_SOURCES CONFIGURE_DEPENDS src/*.cc)
+add_library(objik_ik ${OBJIK_IK_SOURCES})
+target_include_directories(objik_ik PUBLIC include PRIVATE src)
 target_link_libraries(objik_ik PUBLIC glm::glm Eigen3::Eigen)
+# glm/gtx headers (quaternion helpers) are "experimental" in GLM 0.9.9
+target_compile_definitions(objik_ik PUBLIC GLM_ENABLE_EXPERIMENTAL)

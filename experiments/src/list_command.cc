@@ -1,4 +1,4 @@
-// `objik list` and the stand-ins for commands that later issues implement.
+// `objik list`, and `objik run` until the experiments land (issue 5).
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -60,16 +60,6 @@ int RunList(std::ostream& out) {
          "demo scenarios:\n"
          "  none yet (issue 4 brings the interactions they use)\n";
   return kExitOk;
-}
-
-int RunIdentify(const IdentifyArgs& args, std::ostream&, std::ostream& err) {
-  // load first, so a bad scene is reported as such
-  sim::Scene scene = sim::Scene::FromFile(args.scene);
-  err << "objik identify: skeleton identification (SPEC §3) is not "
-         "implemented yet (issue 3); scene '"
-      << args.scene << "' loads, with "
-      << sim::FindCharacterRoots(scene).size() << " candidate character(s)\n";
-  return kExitRuntimeError;
 }
 
 int RunExperiment(const RunArgs& args, std::ostream& out, std::ostream& err) {

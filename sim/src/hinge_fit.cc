@@ -1,5 +1,7 @@
 #include "objik/sim/hinge_fit.h"
 
+#include "objik/ik/rotation.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -10,15 +12,6 @@ namespace {
 constexpr int kMaxIterations = 100;
 constexpr double kDamping = 1e-9;
 constexpr double kTolerance = 1e-13;
-
-// Rotation vector (axis * angle) of a unit quaternion, shortest way round.
-ik::Vec3 Log(ik::Quat q) {
-  if (q.w < 0) q = -q;
-  ik::Vec3 v(q.x, q.y, q.z);
-  double s = glm::length(v);
-  if (s < 1e-15) return 2.0 * v;
-  return v * (2.0 * std::atan2(s, q.w) / s);
-}
 
 double Clamp(double value, const Hinge& hinge) {
   return std::clamp(value, hinge.lower, hinge.upper);
@@ -43,7 +36,7 @@ HingeFitResult Refine(const std::vector<Hinge>& hinges, const ik::Quat& target,
   for (int k = 0; k < n; ++k) angles[k] = Clamp(angles[k], hinges[k]);
   for (int iter = 0; iter < kMaxIterations; ++iter) {
     ik::Quat current = HingeRotation(hinges, angles);
-    ik::Vec3 error = Log(glm::conjugate(current) * target);
+    ik::Vec3 error = ik::RotationVector(glm::conjugate(current) * target);
     if (glm::dot(error, error) < kTolerance * kTolerance) break;
     // column k: axis k expressed in the final body frame
     Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian(3, n);
@@ -80,10 +73,6 @@ ik::Quat HingeRotation(const std::vector<Hinge>& hinges,
     rotation = rotation * glm::angleAxis(angles[k], hinges[k].axis);
   }
   return rotation;
-}
-
-double RotationAngle(const ik::Quat& a, const ik::Quat& b) {
-  return glm::length(Log(glm::conjugate(a) * b));
 }
 
 HingeFitResult FitHinges(const std::vector<Hinge>& hinges,

@@ -76,6 +76,16 @@ ik::BoneId MujocoCharacter::Parent(ik::BoneId bone) const {
   return bones_[bone].parent;
 }
 
+bool MujocoCharacter::BoneHingeAxis(ik::BoneId bone, ik::Vec3* axis_B) const {
+  if (bone < 0 || bone >= BoneCount()) return false;
+  const BoneJoints& joints = bones_[bone].joints;
+  if (joints.kind != JointKind::kHinges || joints.hinges.size() != 1) {
+    return false;
+  }
+  *axis_B = joints.hinges[0].axis;
+  return true;
+}
+
 ik::BoneId MujocoCharacter::BoneOfBody(int body) const {
   if (body < 0 || body >= static_cast<int>(bone_of_body_.size())) {
     return ik::kNoBone;

@@ -1,23 +1,10 @@
 #include "objik/sim/mujoco_object.h"
 
-#include <cmath>
-
+#include "objik/ik/rotation.h"
 #include "objik/sim/errors.h"
 #include "objik/sim/mj_math.h"
 
 namespace objik::sim {
-namespace {
-
-// Rotation vector (axis * angle) of a unit quaternion, shortest way round.
-ik::Vec3 RotationVector(ik::Quat q) {
-  if (q.w < 0) q = -q;
-  const ik::Vec3 v(q.x, q.y, q.z);
-  const double s = glm::length(v);
-  if (s < 1e-15) return 2.0 * v;
-  return v * (2.0 * std::atan2(s, q.w) / s);
-}
-
-}  // namespace
 
 MujocoObject::MujocoObject(Scene* scene, const std::string& body)
     : scene_(scene), body_(scene->BodyId(body)), name_(body) {
@@ -118,7 +105,7 @@ void MujocoObject::Pin() {
 void MujocoObject::PrepareStep(double dt) {
   if (!carried_) return;
   v_W_ = (p_WO_ - p_prev_) / dt;
-  w_W_ = RotationVector(R_WO_ * glm::conjugate(R_prev_)) / dt;
+  w_W_ = ik::RotationVector(R_WO_ * glm::conjugate(R_prev_)) / dt;
   p_prev_ = p_WO_;
   R_prev_ = R_WO_;
   Pin();

@@ -74,6 +74,16 @@ TEST_F(MujocoTest, CharacterMirrorsTheBodySubtree) {
   EXPECT_NEAR(character.BoneLength(3), 0.2, 1e-12);
 }
 
+TEST_F(MujocoTest, SingleHingeBonesReportTheirAxis) {
+  Scene& scene = Load(kChain);
+  MujocoCharacter character(&scene, "root");
+  ik::Vec3 axis;
+  ASSERT_TRUE(character.BoneHingeAxis(3, &axis));
+  EXPECT_NEAR(glm::length(axis - glm::normalize(ik::Vec3(0, 1, 1))), 0, 1e-12);
+  EXPECT_FALSE(character.BoneHingeAxis(2, &axis));  // three hinges
+  EXPECT_FALSE(character.BoneHingeAxis(1, &axis));  // ball
+}
+
 TEST_F(MujocoTest, BallJointRoundTripIsExact) {
   Scene& scene = Load(kChain);
   MujocoCharacter character(&scene, "root");

@@ -141,7 +141,10 @@ DecorCount AddGripPrimitives(const mjModel* model, const mjData* data,
     } else if (StartsWith(name, "grip_button")) {
       AddButton(p, pos, mat, &out);
     } else {
-      out.Shape(model->site_type[i], size, pos, mat, kGripRgba);
+      // mjv_initGeom maps model sizes to (r, r, r) / (r, r, half length)
+      const mjtNum drawn[3] = {size[0] + kGripMargin, size[1] + kGripMargin,
+                               size[2] + kGripMargin};
+      out.Shape(model->site_type[i], drawn, pos, mat, kGripRgba);
     }
   }
   return out.count();

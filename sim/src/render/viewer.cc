@@ -46,10 +46,11 @@ int RunHeadlessViewer(Scene& scene, const ViewerOptions& options,
   }
 
   // frames == 0: the initial state only; otherwise step, then render
-  const int steps = options.frames > 0 ? StepsPerFrame(scene.model()) : 0;
   std::vector<uint8_t> rgb;
   int rendered = 0;
   do {
+    const int steps =
+        options.frames > 0 ? StepsForFrame(scene.model(), rendered + 1) : 0;
     for (int i = 0; i < steps; ++i) hooks.step();
     renderer.Render(scene.data(), &rgb, frame_hooks);
     if (video) video->AddFrame(rgb);

@@ -39,6 +39,14 @@ int StepsPerFrame(const mjModel* model) {
   return std::max(1, static_cast<int>(std::lround(steps)));
 }
 
+int StepsForFrame(const mjModel* model, int frame) {
+  const double steps_per_second = 1.0 / model->opt.timestep;
+  auto total = [&](int f) {
+    return std::lround(f * steps_per_second / kViewerFps);
+  };
+  return std::max(1, static_cast<int>(total(frame) - total(frame - 1)));
+}
+
 void ValidateViewerOptions(const ViewerOptions& options) {
   if (options.width <= 0 || options.height <= 0) {
     throw RenderError("viewer: size " + std::to_string(options.width) + "x" +
@@ -68,12 +76,15 @@ DecorCount DecorateScene(const Scene& sim, const ViewerOptions& options,
 
 void DrawOverlay(const OverlayInfo& info, const mjrRect& viewport,
                  const mjrContext* context) {
-  // sim time and state, bottom left
+  // sim time (and run state), bottom left
   char values[128];
-  std::snprintf(values, sizeof(values), "%.3f s\n%s", info.time,
-                info.paused ? "PAUSED" : "running");
-  std::string keys = "Time\nState";
+  std::snprintf(values, sizeof(values), "%.3f s", info.time);
+  std::string keys = "Time";
   std::string text = values;
+  if (info.interactive) {
+    keys += "\nState";
+    text += info.paused ? "\nPAUSED" : "\nrunning";
+  }
   if (info.dropped_geoms > 0) {
     keys += "\nDropped geoms";
     text += "\n" + std::to_string(info.dropped_geoms);
@@ -92,6 +103,7 @@ void DrawOverlay(const OverlayInfo& info, const mjrRect& viewport,
   }
 
   // controls, top left
+  if (!info.interactive) return;
   if (info.help) {
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, kHelpKeys,
                 kHelpActions, context);

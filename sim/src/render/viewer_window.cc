@@ -98,6 +98,7 @@ WindowViewer::WindowViewer(Scene& scene, const ViewerOptions& options,
       options_(options),
       hooks_(WithDefaultHooks(scene, hooks)),
       paused_(options.paused) {
+  overlay_.interactive = true;
   mjv_defaultScene(&scn_);
   mjv_defaultOption(&opt_);
   mjv_defaultPerturb(&pert_);

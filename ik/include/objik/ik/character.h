@@ -49,6 +49,13 @@ class Character {
   virtual void SetBone(BoneId bone, const Vec3& translation_P,
                        const Quat& rotation_P, BoneFlag flag, Arm arm) = 0;
 
+  // Optional hint: when a bone turns about a single hinge (an elbow, a
+  // knuckle), its axis in the bone's own frame. Hosts that do not know
+  // return false and the IK infers the axis from the rest pose.
+  virtual bool BoneHingeAxis(BoneId /*bone*/, Vec3* /*axis_B*/) const {
+    return false;
+  }
+
   // Called once before the bones of a frame are sent (optional).
   virtual void StartFrame() {}
 };

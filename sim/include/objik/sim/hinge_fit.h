@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "objik/ik/rotation.h"
 #include "objik/ik/types.h"
 
 namespace objik::sim {
@@ -37,8 +38,7 @@ HingeFitResult FitHinges(const std::vector<Hinge>& hinges,
 ik::Quat HingeRotation(const std::vector<Hinge>& hinges,
                        const std::vector<double>& angles);
 
-// Geodesic angle between two rotations [rad], in [0, pi].
-double RotationAngle(const ik::Quat& a, const ik::Quat& b);
+using ik::RotationAngle;
 
 }  // namespace objik::sim
 

@@ -54,6 +54,8 @@ class MujocoCharacter final : public ik::Character {
   void SetBone(ik::BoneId bone, const ik::Vec3& translation_P,
                const ik::Quat& rotation_P, ik::BoneFlag flag,
                ik::Arm arm) override;
+  // True for a body with exactly one hinge: its axis (the body frame).
+  bool BoneHingeAxis(ik::BoneId bone, ik::Vec3* axis_B) const override;
 
   // The MuJoCo body of a bone, and the bone of a body (kNoBone outside).
   int BodyOf(ik::BoneId bone) const { return bones_[bone].body; }

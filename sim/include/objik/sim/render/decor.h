@@ -75,7 +75,11 @@ struct DecorCount {
 };
 
 // Colour of grip primitives: translucent cyan.
-inline constexpr Rgba kGripRgba = {0.1f, 0.85f, 1.0f, 0.4f};
+inline constexpr Rgba kGripRgba = {0.1f, 0.85f, 1.0f, 0.3f};
+// Grip cylinders, spheres and boxes are drawn this much larger than the
+// primitive (radius and half extents) so that a primitive that coincides
+// with the object's surface does not z-fight with it [m].
+inline constexpr double kGripMargin = 0.002;
 // Radius of the capsule drawn along a grip_edge site [m].
 inline constexpr double kGripEdgeRadius = 0.004;
 // Radius of the sphere drawn at a grip_button site [m].
@@ -90,7 +94,7 @@ DecorCount AddDecorations(const Decorations& decor, mjvScene* scene);
 
 // Draws every site whose name starts with "grip" as its grasp primitive
 // (CONTRACT "Grasp primitives"): cylinder/capsule, sphere, box or ellipsoid
-// from the site type and size; `grip_edge*` as a thin capsule along site x
+// from the site type and size (plus kGripMargin); `grip_edge*` as a thin capsule along site x
 // with half length size[0]; `grip_button*` as a small sphere plus an arrow
 // along site +z. Uses kGripRgba and ignores site group visibility. Same
 // maxgeom rule as AddDecorations.

@@ -17,8 +17,13 @@ namespace objik::sim {
 // `hooks` with empty step/reset replaced by mj_step / Scene::Reset.
 ViewerHooks WithDefaultHooks(Scene& scene, const ViewerHooks& hooks);
 
-// Timesteps per 1/kViewerFps s of simulation, >= 1.
+// Timesteps per 1/kViewerFps s of simulation, rounded, >= 1.
 int StepsPerFrame(const mjModel* model);
+
+// Timesteps that frame `frame` (1-based) takes so that after it the
+// simulation has advanced by round(frame / kViewerFps / timestep) steps in
+// total: 8 or 9 steps at a 2 ms timestep, never drifting from real time.
+int StepsForFrame(const mjModel* model, int frame);
 
 // Checks size and frame count; throws RenderError naming the bad option.
 void ValidateViewerOptions(const ViewerOptions& options);
@@ -38,6 +43,7 @@ struct OverlayInfo {
   std::string object_state; // ViewerHooks::object_state text
   int dropped_geoms = 0;    // decor geoms that did not fit into the scene
   bool help = false;        // show the controls (F1)
+  bool interactive = false; // window: also the run state and the F1 hint
 };
 
 // Draws the overlay with mjr_overlay into `viewport`.

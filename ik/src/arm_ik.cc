@@ -1,0 +1,143 @@
+#include "objik/ik/arm_ik.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/gtx/quaternion.hpp>
+
+#include "arm_ik_solvers.h"
+
+namespace objik::ik {
+namespace {
+
+constexpr double kUnitTolerance = 1e-6;
+constexpr double kMinTargetDistance = 1e-9;  // [m]
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+bool Finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+bool Finite(const Quat& q) {
+  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) &&
+         std::isfinite(q.z);
+}
+
+bool Unit(const Vec3& v) {
+  return Finite(v) && std::abs(glm::length(v) - 1) < kUnitTolerance;
+}
+
+bool UnitPair(const Vec3& a, const Vec3& b) {
+  return Unit(a) && Unit(b) && std::abs(glm::dot(a, b)) < kUnitTolerance;
+}
+
+bool ValidRig(const ArmRig& rig) {
+  return Unit(rig.upper_dir_U) && Unit(rig.fore_dir_F) &&
+         Unit(rig.elbow_axis_F) && UnitPair(rig.hand_long_H, rig.hand_back_H) &&
+         Finite(rig.R_UF_rest) && Finite(rig.R_FH_rest) &&
+         rig.upper_len > 0 && rig.fore_len > 0 && rig.hand_len >= 0 &&
+         rig.hand_thickness >= 0 && std::isfinite(rig.elbow_rest_rad);
+}
+
+// Signed angle of the rotation about `axis` left in q (its twist) [rad].
+double TwistAngle(const Quat& q, const Vec3& axis) {
+  return 2 * std::atan2(glm::dot(Vec3(q.x, q.y, q.z), axis), q.w);
+}
+
+}  // namespace
+
+const char* IkMethodName(IkMethod method) {
+  switch (method) {
+    case IkMethod::kAnalytic:
+      return "analytic";
+    case IkMethod::kCcd:
+      return "ccd";
+    case IkMethod::kFabrik:
+      return "fabrik";
+    case IkMethod::kDls:
+      return "dls";
+  }
+  return "unknown";
+}
+
+bool ArmIkJob::Validate() const {
+  if (arm != Arm::kRight && arm != Arm::kLeft) return false;
+  if (!UnitPair(axes.right, axes.up) || !UnitPair(axes.up, axes.forward) ||
+      !UnitPair(axes.right, axes.forward)) {
+    return false;
+  }
+  if (!Finite(p_WS) || !Finite(p_WT) || !UnitPair(hand_long_W, hand_back_W)) {
+    return false;
+  }
+  if (!ValidRig(rig)) return false;
+  if (glm::length(p_WT - p_WS) < kMinTargetDistance) return false;
+  if (method != IkMethod::kAnalytic) {
+    if (!(tolerance_m > 0) || max_iterations < 1) return false;
+    if (!Finite(start.R_WU) || !Finite(start.R_WF) || !Finite(start.R_WH)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+ArmIkResult ArmIkJob::Run() const {
+  if (!Validate()) return ArmIkResult{};
+  switch (method) {
+    case IkMethod::kAnalytic:
+      return internal::SolveAnalytic(*this);
+    case IkMethod::kCcd:
+      return internal::SolveCcd(*this);
+    case IkMethod::kFabrik:
+      return internal::SolveFabrik(*this);
+    case IkMethod::kDls:
+      return internal::SolveDls(*this);
+  }
+  return ArmIkResult{};
+}
+
+void ArmForward(const ArmRig& rig, const Vec3& p_WS, const ArmPose& pose,
+                Vec3* p_WE, Vec3* p_WW) {
+  *p_WE = p_WS + pose.R_WU * rig.upper_dir_U * rig.upper_len;
+  *p_WW = *p_WE + pose.R_WF * rig.fore_dir_F * rig.fore_len;
+}
+
+WristAngles ComputeWristAngles(Arm arm, const ArmRig& rig,
+                               const ArmPose& pose) {
+  // the hand relative to the neutral hand, in the hand frame
+  const Quat neutral_WH = pose.R_WF * rig.R_FH_rest;
+  const Quat R_rel = glm::conjugate(neutral_WH) * pose.R_WH;
+  const Vec3 L = rig.hand_long_H;
+  const Vec3 B = rig.hand_back_H;
+  const Vec3 U = (arm == Arm::kLeft ? -1.0 : 1.0) * glm::cross(L, B);
+  // where the fingers point now: extension and deviation
+  const Vec3 l = R_rel * L;
+  WristAngles angles;
+  angles.ext_deg = std::atan2(glm::dot(l, B), glm::dot(l, L)) * kRadToDeg;
+  angles.ulnar_deg =
+      std::atan2(glm::dot(l, U), std::hypot(glm::dot(l, L), glm::dot(l, B))) *
+      kRadToDeg;
+  // twist: what is left after the shortest swing that takes L to l
+  const Quat swing = glm::rotation(L, l);
+  angles.twist_deg = TwistAngle(glm::conjugate(swing) * R_rel, L) * kRadToDeg;
+  return angles;
+}
+
+void FinishArmIkResult(const ArmIkJob& job, const ArmPose& pose,
+                       ArmIkResult* result) {
+  result->status = IkStatus::kOk;
+  result->pose = pose;
+  ArmForward(job.rig, job.p_WS, pose, &result->p_WE, &result->p_WW);
+  const double tolerance =
+      job.method == IkMethod::kAnalytic ? 1e-9 : job.tolerance_m;
+  result->reached = glm::length(result->p_WW - job.p_WT) <= tolerance;
+  const Vec3 upper = pose.R_WU * job.rig.upper_dir_U;
+  const Vec3 fore = pose.R_WF * job.rig.fore_dir_F;
+  result->elbow_flex_deg =
+      std::acos(std::clamp(glm::dot(upper, fore), -1.0, 1.0)) * kRadToDeg;
+  const WristAngles wrist = ComputeWristAngles(job.arm, job.rig, pose);
+  result->wrist_ext_deg = wrist.ext_deg;
+  result->wrist_ulnar_deg = wrist.ulnar_deg;
+  result->wrist_twist_deg = wrist.twist_deg;
+}
+
+}  // namespace objik::ik

@@ -1,0 +1,8 @@
+// Placeholder until the solver lands; replaced by its implementation.
+#include "arm_ik_solvers.h"
+
+namespace objik::ik::internal {
+
+ArmIkResult SolveDls(const ArmIkJob&) { return ArmIkResult{}; }
+
+}  // namespace objik::ik::internal

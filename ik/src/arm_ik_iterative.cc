@@ -1,0 +1,10 @@
+// Placeholder until the solver lands; replaced by its implementation.
+#include "arm_ik_solvers.h"
+
+namespace objik::ik::internal {
+
+ArmIkResult SolveCcd(const ArmIkJob&) { return ArmIkResult{}; }
+
+ArmIkResult SolveFabrik(const ArmIkJob&) { return ArmIkResult{}; }
+
+}  // namespace objik::ik::internal
