@@ -13,11 +13,11 @@ if(OBJIK_BUILD_VIEWER)
   file(GLOB OBJIK_RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cc)
   if(OBJIK_RENDER_SOURCES)
     find_package(glfw3 REQUIRED)
-    find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+    find_package(OpenGL REQUIRED)  # headers; GL itself is dlopen()ed
     find_package(PNG REQUIRED)
     add_library(objik_render ${OBJIK_RENDER_SOURCES})
     target_include_directories(objik_render PUBLIC include)
     target_link_libraries(objik_render PUBLIC objik_sim
-      PRIVATE glfw OpenGL::OpenGL OpenGL::EGL PNG::PNG)
+      PRIVATE glfw PNG::PNG ${CMAKE_DL_LIBS})
   endif()
 endif()

@@ -120,8 +120,8 @@ DecorCount AddDecorations(const Decorations& decor, mjvScene* scene) {
     out.Shape(mjGEOM_SPHERE, size, pos, nullptr, s.rgba, s.label.c_str());
   }
   for (const DecorSegment& s : decor.segments) {
-    out.Connector(s.line ? mjGEOM_LINE : mjGEOM_CAPSULE, s.width, s.from,
-                  s.to, s.rgba);
+    out.Connector(s.line ? mjGEOM_LINE : mjGEOM_CAPSULE, s.width, s.from, s.to,
+                  s.rgba);
   }
   return out.count();
 }

@@ -36,8 +36,11 @@ void* OpenFirst(const std::array<const char*, N>& names, int flags,
     if (void* handle = dlopen(name, flags)) return handle;
   }
   const char* reason = dlerror();
-  *error = std::string("cannot load ") + names[0] + ": " +
-           (reason ? reason : "not found");
+  *error = "cannot load";
+  for (size_t i = 0; i < N; ++i) {
+    *error += std::string(i == 0 ? " " : i + 1 == N ? " or " : ", ") + names[i];
+  }
+  *error += std::string(": ") + (reason ? reason : "not found");
   return nullptr;
 }
 
@@ -48,17 +51,22 @@ bool Load(void* library, const char* name, Fn* fn) {
 }
 
 std::string EglErrorName(EGLint code) {
-  switch (code) {
-    case EGL_NOT_INITIALIZED: return "EGL_NOT_INITIALIZED";
-    case EGL_BAD_ACCESS: return "EGL_BAD_ACCESS";
-    case EGL_BAD_ALLOC: return "EGL_BAD_ALLOC";
-    case EGL_BAD_ATTRIBUTE: return "EGL_BAD_ATTRIBUTE";
-    case EGL_BAD_CONFIG: return "EGL_BAD_CONFIG";
-    case EGL_BAD_CONTEXT: return "EGL_BAD_CONTEXT";
-    case EGL_BAD_DISPLAY: return "EGL_BAD_DISPLAY";
-    case EGL_BAD_MATCH: return "EGL_BAD_MATCH";
-    case EGL_BAD_PARAMETER: return "EGL_BAD_PARAMETER";
-    default: break;
+  struct Name {
+    EGLint code;
+    const char* name;
+  };
+  static constexpr Name kNames[] = {
+      {EGL_NOT_INITIALIZED, "EGL_NOT_INITIALIZED"},
+      {EGL_BAD_ACCESS, "EGL_BAD_ACCESS"},
+      {EGL_BAD_ALLOC, "EGL_BAD_ALLOC"},
+      {EGL_BAD_ATTRIBUTE, "EGL_BAD_ATTRIBUTE"},
+      {EGL_BAD_CONFIG, "EGL_BAD_CONFIG"},
+      {EGL_BAD_CONTEXT, "EGL_BAD_CONTEXT"},
+      {EGL_BAD_DISPLAY, "EGL_BAD_DISPLAY"},
+      {EGL_BAD_MATCH, "EGL_BAD_MATCH"},
+      {EGL_BAD_PARAMETER, "EGL_BAD_PARAMETER"}};
+  for (const Name& n : kNames) {
+    if (n.code == code) return n.name;
   }
   std::array<char, 16> hex{};
   std::snprintf(hex.data(), hex.size(), "0x%04x", code);
@@ -111,8 +119,9 @@ struct EglApi {
   // Surfaceless platform display first, then the default display.
   std::string InitDisplay() {
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
-    auto get_platform_display = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto get_platform_display =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
+            eglGetProcAddress("eglGetPlatformDisplayEXT"));
     std::string reason;
     if (client && std::strstr(client, "EGL_MESA_platform_surfaceless") &&
         get_platform_display) {
@@ -126,25 +135,26 @@ struct EglApi {
     } else {
       reason = "no EGL_MESA_platform_surfaceless; ";
     }
-    display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
-    if (display != EGL_NO_DISPLAY &&
-        eglInitialize(display, nullptr, nullptr) == EGL_TRUE) {
-      return "";
-    }
-    display = EGL_NO_DISPLAY;
     const char* platform = std::getenv("EGL_PLATFORM");
-    return reason + "default display (EGL_PLATFORM=" +
-           (platform ? platform : "<unset>") + "): " + Fail("eglInitialize");
+    reason += std::string("default display (EGL_PLATFORM=") +
+              (platform ? platform : "<unset>") + "): ";
+    display = eglGetDisplay(EGL_DEFAULT_DISPLAY);
+    if (display == EGL_NO_DISPLAY) return reason + Fail("eglGetDisplay");
+    if (eglInitialize(display, nullptr, nullptr) == EGL_TRUE) return "";
+    display = EGL_NO_DISPLAY;
+    return reason + Fail("eglInitialize");
   }
 
   std::string ChooseConfig() {
     // pbuffer-capable configs first, then any (contexts stay surfaceless)
     for (EGLint surface_type : {EGL_PBUFFER_BIT, 0}) {
-      const EGLint attribs[] = {EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8,
-                                EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-                                EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8,
-                                EGL_SURFACE_TYPE, surface_type,
-                                EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+      // clang-format off
+      const EGLint attribs[] = {
+          EGL_RED_SIZE, 8, EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8,
+          EGL_ALPHA_SIZE, 8, EGL_DEPTH_SIZE, 24, EGL_STENCIL_SIZE, 8,
+          EGL_SURFACE_TYPE, surface_type,
+          EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT, EGL_NONE};
+      // clang-format on
       EGLint count = 0;
       if (eglChooseConfig(display, attribs, &config, 1, &count) == EGL_TRUE &&
           count > 0) {
@@ -340,11 +350,11 @@ std::unique_ptr<GlContext> GlContext::Create() {
     std::string error;
     std::unique_ptr<GlContext> context = CreateWith(*chosen, &error);
     if (!context) {
-      throw RenderError(std::string("no offscreen OpenGL: ") +
-                        GlBackendName(*chosen) + ": " + error +
-                        (ForcedBackend() ? std::string(" (forced by $") +
-                                               kGlBackendEnv + ")"
-                                         : std::string()));
+      throw RenderError(
+          std::string("no offscreen OpenGL: ") + GlBackendName(*chosen) + ": " +
+          error +
+          (ForcedBackend() ? std::string(" (forced by $") + kGlBackendEnv + ")"
+                           : std::string()));
     }
     return context;
   }

@@ -23,8 +23,8 @@ void CheckSize(const char* what, int width, int height,
       rgb.size() != 3 * static_cast<size_t>(width) * height) {
     throw RenderError(std::string(what) + ": image " + std::to_string(width) +
                       "x" + std::to_string(height) + " needs " +
-                      std::to_string(3LL * width * height) + " RGB bytes, got " +
-                      std::to_string(rgb.size()));
+                      std::to_string(3LL * width * height) +
+                      " RGB bytes, got " + std::to_string(rgb.size()));
   }
 }
 
@@ -78,8 +78,8 @@ void WritePng(const std::string& path, int width, int height,
   const std::string tmp = path + ".tmp." + std::to_string(getpid());
   FILE* file = std::fopen(tmp.c_str(), "wb");
   if (!file) {
-    throw RenderError("cannot write PNG '" + path + "': " +
-                      std::strerror(errno));
+    throw RenderError("cannot write PNG '" + path +
+                      "': " + std::strerror(errno));
   }
   char error[kPngErrorSize] = "";
   bool ok = EncodePng(file, width, height, rgb.data(), error);

@@ -33,6 +33,11 @@ mjvCamera MakeFreeCamera(const CameraPose& pose) {
   return camera;
 }
 
+void UseFastRendering(mjvScene* scene) {
+  scene->flags[mjRND_SHADOW] = 0;
+  scene->flags[mjRND_REFLECTION] = 0;
+}
+
 OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width,
                                      int height)
     : model_(model), width_(width), height_(height) {
@@ -58,8 +63,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* model, int width,
     mjr_setBuffer(mjFB_OFFSCREEN, &context_);
   } catch (const MujocoError& e) {
     Release();
-    throw RenderError(std::string("offscreen renderer (") +
-                      gl_->description() + "): MuJoCo: " + e.what());
+    throw RenderError(std::string("offscreen renderer (") + gl_->description() +
+                      "): MuJoCo: " + e.what());
   }
   if (context_.currentBuffer != mjFB_OFFSCREEN || context_.offWidth < width ||
       context_.offHeight < height) {

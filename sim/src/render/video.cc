@@ -92,15 +92,14 @@ VideoRecorder::VideoRecorder(const std::string& path, int width, int height,
                       "; expected positive even width and height (yuv420p)");
   }
   if (fps <= 0) {
-    throw RenderError(prefix + "fps " + std::to_string(fps) +
-                      "; expected > 0");
+    throw RenderError(prefix + "fps " + std::to_string(fps) + "; expected > 0");
   }
   if (!FfmpegAvailable()) {
     throw RenderError(prefix + "ffmpeg not found on $PATH (install ffmpeg)");
   }
   const std::string pid = std::to_string(getpid());
-  tmp_path_ = path + ".tmp." + pid +
-              std::filesystem::path(path).extension().string();
+  tmp_path_ =
+      path + ".tmp." + pid + std::filesystem::path(path).extension().string();
   log_path_ = (std::filesystem::temp_directory_path() /
                ("objik_ffmpeg_" + pid + "_" +
                 std::to_string(reinterpret_cast<uintptr_t>(this)) + ".log"))
@@ -108,9 +107,8 @@ VideoRecorder::VideoRecorder(const std::string& path, int width, int height,
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   const std::string command =
       "ffmpeg -hide_banner -loglevel error -f rawvideo -pix_fmt rgb24 -s " +
-      size + " -r " + std::to_string(fps) +
-      " -i - -pix_fmt yuv420p -y " + ShellQuote(tmp_path_) + " 2>" +
-      ShellQuote(log_path_);
+      size + " -r " + std::to_string(fps) + " -i - -pix_fmt yuv420p -y " +
+      ShellQuote(tmp_path_) + " 2>" + ShellQuote(log_path_);
   pipe_ = popen(command.c_str(), "w");
   if (!pipe_) throw RenderError(prefix + "popen: " + std::strerror(errno));
 }
@@ -166,11 +164,10 @@ void VideoRecorder::Close() {
   } else if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
     error = "ffmpeg could not be started (exit 127)";
   } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    error = WIFEXITED(status)
-                ? "ffmpeg failed (exit " + std::to_string(WEXITSTATUS(status)) +
-                      ")"
-                : "ffmpeg was killed by signal " +
-                      std::to_string(WTERMSIG(status));
+    error =
+        WIFEXITED(status)
+            ? "ffmpeg failed (exit " + std::to_string(WEXITSTATUS(status)) + ")"
+            : "ffmpeg was killed by signal " + std::to_string(WTERMSIG(status));
   } else if (frames_ == 0) {
     error = "no frames were recorded";
   } else if (std::rename(tmp_path_.c_str(), path_.c_str()) != 0) {

@@ -22,6 +22,7 @@ int RunHeadlessViewer(Scene& scene, const ViewerOptions& options,
   const ViewerHooks hooks = WithDefaultHooks(scene, user_hooks);
   OffscreenRenderer renderer(scene.model(), options.width, options.height);
   renderer.SetCamera(options.camera);
+  if (options.fast_render) UseFastRendering(&renderer.scene());
   std::unique_ptr<VideoRecorder> video;
   if (!options.record.empty()) {
     video = std::make_unique<VideoRecorder>(options.record, options.width,

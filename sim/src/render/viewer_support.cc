@@ -94,10 +94,10 @@ void DrawOverlay(const OverlayInfo& info, const mjrRect& viewport,
 
   // selection, top right
   if (info.selected_body > 0) {
-    std::string title = "Selected: " + (info.body_name.empty()
-                                            ? "body " + std::to_string(
-                                                            info.selected_body)
-                                            : info.body_name);
+    std::string title =
+        "Selected: " + (info.body_name.empty()
+                            ? "body " + std::to_string(info.selected_body)
+                            : info.body_name);
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPRIGHT, viewport, title.c_str(),
                 info.object_state.c_str(), context);
   }
@@ -108,8 +108,7 @@ void DrawOverlay(const OverlayInfo& info, const mjrRect& viewport,
     mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, kHelpKeys,
                 kHelpActions, context);
   } else {
-    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "F1", "help",
-                context);
+    mjr_overlay(mjFONT_NORMAL, mjGRID_TOPLEFT, viewport, "F1", "help", context);
   }
 }
 

@@ -113,31 +113,33 @@ void WindowViewer::Open() {
   }
   glfwSetErrorCallback(OnGlfwError);
   if (!glfwInit()) {
-    throw RenderError("cannot open a window on DISPLAY=" +
-                      std::string(display) + ": " + LastGlfwError() +
-                      "; use --headless");
+    throw RenderError(
+        "cannot open a window on DISPLAY=" + std::string(display) + ": " +
+        LastGlfwError() + "; use --headless");
   }
   glfwWindowHint(GLFW_SAMPLES, 4);
   glfwWindowHint(GLFW_RESIZABLE, options_.record.empty());
   window_ = glfwCreateWindow(options_.width, options_.height,
                              options_.title.c_str(), nullptr, nullptr);
   if (!window_) {
-    throw RenderError("cannot open a window on DISPLAY=" +
-                      std::string(display) + ": " + LastGlfwError() +
-                      "; use --headless");
+    throw RenderError(
+        "cannot open a window on DISPLAY=" + std::string(display) + ": " +
+        LastGlfwError() + "; use --headless");
   }
   glfwMakeContextCurrent(window_);
   glfwSwapInterval(1);
   try {
     mjv_makeScene(m_, &scn_, kSceneMaxGeom);
+    if (options_.fast_render) UseFastRendering(&scn_);
     mjr_makeContext(m_, &con_, mjFONTSCALE_150);
   } catch (const MujocoError& e) {
     throw RenderError(std::string("cannot render into the window: MuJoCo: ") +
                       e.what());
   }
   glfwSetWindowUserPointer(window_, this);
-  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action,
-                                 int) { From(w)->OnKey(key, action); });
+  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+    From(w)->OnKey(key, action);
+  });
   glfwSetMouseButtonCallback(
       window_, [](GLFWwindow* w, int button, int action, int mods) {
         From(w)->OnButton(button, action, mods);
@@ -165,15 +167,24 @@ WindowViewer::~WindowViewer() {
 void WindowViewer::OnKey(int key, int action) {
   if (action == GLFW_RELEASE) return;
   switch (key) {
-    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window_, GLFW_TRUE); break;
+    case GLFW_KEY_ESCAPE:
+      glfwSetWindowShouldClose(window_, GLFW_TRUE);
+      break;
     case GLFW_KEY_SPACE:
       paused_ = !paused_;
       pacer_.Resync();
       break;
-    case GLFW_KEY_RIGHT: step_once_ = paused_; break;
-    case GLFW_KEY_BACKSPACE: reset_ = true; break;
-    case GLFW_KEY_F1: overlay_.help = !overlay_.help; break;
-    default: break;
+    case GLFW_KEY_RIGHT:
+      step_once_ = paused_;
+      break;
+    case GLFW_KEY_BACKSPACE:
+      reset_ = true;
+      break;
+    case GLFW_KEY_F1:
+      overlay_.help = !overlay_.help;
+      break;
+    default:
+      break;
   }
 }
 
@@ -186,7 +197,8 @@ void WindowViewer::OnButton(int button, int action, int mods) {
   }
   // double-click: the same button twice within kDoubleClickSeconds
   const double now = glfwGetTime();
-  if (button == last_press_button_ && now - last_press_time_ < kDoubleClickSeconds) {
+  if (button == last_press_button_ &&
+      now - last_press_time_ < kDoubleClickSeconds) {
     click_ = {button, last_x_, last_y_};
     last_press_time_ = -1;
   } else {
@@ -195,8 +207,8 @@ void WindowViewer::OnButton(int button, int action, int mods) {
   }
   // ctrl + drag perturbs the selected body
   if ((mods & GLFW_MOD_CONTROL) && pert_.select > 0) {
-    pert_.active = button == GLFW_MOUSE_BUTTON_RIGHT ? mjPERT_TRANSLATE
-                                                     : mjPERT_ROTATE;
+    pert_.active =
+        button == GLFW_MOUSE_BUTTON_RIGHT ? mjPERT_TRANSLATE : mjPERT_ROTATE;
     mjv_initPerturb(m_, d_, &scn_, &pert_);
   }
 }
@@ -233,9 +245,9 @@ void WindowViewer::Select(const Click& click) {
   if (width <= 0 || height <= 0) return;
   mjtNum point[3];
   int geom = -1, skin = -1;
-  const int body = mjv_select(m_, d_, &opt_, mjtNum(width) / height,
-                              click.x / width, (height - click.y) / height,
-                              &scn_, point, &geom, &skin);
+  const int body =
+      mjv_select(m_, d_, &opt_, mjtNum(width) / height, click.x / width,
+                 (height - click.y) / height, &scn_, point, &geom, &skin);
   if (click.button == GLFW_MOUSE_BUTTON_RIGHT) {
     if (body >= 0) mju_copy3(cam_.lookat, point);  // centre on the point
     return;
@@ -274,8 +286,8 @@ void WindowViewer::Simulate() {
     click_ = {};
   }
   if (!paused_) {
-    pacer_.Advance(d_, [this] { Step(); },
-                   std::chrono::duration<double>(kStepBudget));
+    pacer_.Advance(
+        d_, [this] { Step(); }, std::chrono::duration<double>(kStepBudget));
     return;
   }
   if (pert_.active) {
@@ -327,8 +339,8 @@ void WindowViewer::Run() {
     RenderFrame(record);
     if (record && !rgb_.empty()) {
       if (!video_) {
-        video_ = std::make_unique<VideoRecorder>(
-            options_.record, rgb_width_, rgb_height_, kViewerFps);
+        video_ = std::make_unique<VideoRecorder>(options_.record, rgb_width_,
+                                                 rgb_height_, kViewerFps);
       }
       video_->AddFrame(rgb_);
     }

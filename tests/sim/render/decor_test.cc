@@ -84,8 +84,8 @@ TEST_F(DecorTest, NeverWritesPastMaxgeomAndCountsWhatWasDropped) {
   EXPECT_EQ(count.dropped, 3);
   EXPECT_EQ(small.get()->ngeom, 4);
   // a full scene takes nothing more
-  const DecorCount more = AddGripPrimitives(scene.model(), scene.data(),
-                                            small.get());
+  const DecorCount more =
+      AddGripPrimitives(scene.model(), scene.data(), small.get());
   EXPECT_EQ(more.added, 0);
   EXPECT_EQ(more.dropped, 6);
   EXPECT_EQ(small.get()->ngeom, 4);

@@ -44,10 +44,11 @@ std::vector<uint8_t> Gradient(int width, int height) {
 class PngTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::path(::testing::TempDir()) /
-           ("objik_png_" + std::string(::testing::UnitTest::GetInstance()
-                                           ->current_test_info()
-                                           ->name()));
+    dir_ =
+        fs::path(::testing::TempDir()) /
+        ("objik_png_" +
+         std::string(
+             ::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -60,7 +61,7 @@ TEST_F(PngTest, WritesAValidPngWithTheImageSize) {
   WritePng(path.string(), 37, 21, Gradient(37, 21));
   const std::vector<uint8_t> bytes = ReadBytes(path);
   ASSERT_GT(bytes.size(), 33u);
-  const std::array<uint8_t, 8> signature = {0x89, 'P', 'N', 'G',
+  const std::array<uint8_t, 8> signature = {0x89, 'P',  'N',  'G',
                                             '\r', '\n', 0x1a, '\n'};
   EXPECT_TRUE(std::equal(signature.begin(), signature.end(), bytes.begin()));
   // IHDR: length 13, then width, height, bit depth 8, colour type 2 (RGB)
@@ -93,8 +94,7 @@ TEST_F(PngTest, FailsWithThePathWhenTheDirectoryDoesNotExist) {
     WritePng(path, 8, 8, Gradient(8, 8));
     FAIL() << "expected RenderError";
   } catch (const RenderError& e) {
-    EXPECT_NE(std::string(e.what()).find("'" + path + "'"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("'" + path + "'"), std::string::npos)
         << e.what();
   }
 }
@@ -138,8 +138,8 @@ TEST(FlipRowsInPlace, ReversesTheRowOrder) {
   const std::vector<uint8_t> original = rgb;
   FlipRowsInPlace(4, 3, &rgb);
   EXPECT_TRUE(std::equal(rgb.begin(), rgb.begin() + 12, original.end() - 12));
-  EXPECT_TRUE(std::equal(rgb.begin() + 12, rgb.begin() + 24,
-                         original.begin() + 12));
+  EXPECT_TRUE(
+      std::equal(rgb.begin() + 12, rgb.begin() + 24, original.begin() + 12));
   FlipRowsInPlace(4, 3, &rgb);
   EXPECT_EQ(rgb, original);
 }

@@ -1,6 +1,7 @@
 // Offscreen rendering under EGL (and OSMesa, in a child process).
 #include "objik/sim/render/offscreen.h"
 
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -75,6 +76,31 @@ TEST_F(OffscreenTest, CameraIsSettable) {
   EXPECT_EQ(front, again);
 }
 
+TEST_F(OffscreenTest, TwoRenderersTakeTurnsWithoutDisturbingEachOther) {
+  Scene& scene = Load(kBoxScene);
+  OffscreenRenderer first(scene.model(), 64, 48);
+  std::vector<uint8_t> alone;
+  first.Render(scene.data(), &alone);
+  OffscreenRenderer second(scene.model(), 32, 24);
+  std::vector<uint8_t> small, again;
+  second.Render(scene.data(), &small);
+  first.Render(scene.data(), &again);
+  EXPECT_EQ(small.size(), 3u * 32 * 24);
+  EXPECT_EQ(alone, again);
+}
+
+TEST_F(OffscreenTest, FastRenderingDropsShadowsAndReflections) {
+  Scene& scene = Load(kBoxScene);
+  OffscreenRenderer renderer(scene.model(), 64, 48);
+  std::vector<uint8_t> full, fast;
+  renderer.Render(scene.data(), &full);
+  UseFastRendering(&renderer.scene());
+  renderer.Render(scene.data(), &fast);
+  EXPECT_FALSE(renderer.scene().flags[mjRND_SHADOW]);
+  EXPECT_NE(full, fast);  // the box's shadow is gone
+  EXPECT_GT(ComputeImageStats(64, 48, fast).differ_fraction, 0.3);
+}
+
 TEST_F(OffscreenTest, OddWidthsKeepRowsAligned) {
   Scene& scene = Load(kBoxScene);
   OffscreenRenderer renderer(scene.model(), 33, 17);
@@ -117,8 +143,7 @@ void RenderWithBackendAndExit(const char* backend, GlBackend expected) {
     const ImageStats stats = ComputeImageStats(64, 48, rgb);
     std::fprintf(stderr, "%s: differ %.2f\n",
                  renderer.gl().description().c_str(), stats.differ_fraction);
-    std::exit(renderer.gl().backend() == expected &&
-                      stats.differ_fraction > 0.3
+    std::exit(renderer.gl().backend() == expected && stats.differ_fraction > 0.3
                   ? 0
                   : 1);
   } catch (const std::exception& e) {
@@ -127,17 +152,17 @@ void RenderWithBackendAndExit(const char* backend, GlBackend expected) {
   }
 }
 
-// The backend is fixed per process, so each one runs in a fresh child.
+// The backend is fixed per process (EGL here, for the other tests), so
+// OSMesa runs in a fresh child.
 TEST(OffscreenDeathTest, RendersWithOsMesa) {
+  if (dlsym(RTLD_DEFAULT, "eglGetProcAddress")) {
+    // e.g. sanitizer builds, which link without --as-needed (gl_context.h)
+    GTEST_SKIP() << "libEGL is linked into this test binary, so MuJoCo "
+                    "would load GL functions through EGL under OSMesa";
+  }
   GTEST_FLAG_SET(death_test_style, "threadsafe");
   EXPECT_EXIT(RenderWithBackendAndExit("osmesa", GlBackend::kOsMesa),
               ::testing::ExitedWithCode(0), "OSMesa: ");
-}
-
-TEST(OffscreenDeathTest, RendersWithEgl) {
-  GTEST_FLAG_SET(death_test_style, "threadsafe");
-  EXPECT_EXIT(RenderWithBackendAndExit("egl", GlBackend::kEgl),
-              ::testing::ExitedWithCode(0), "EGL: ");
 }
 
 TEST(OffscreenDeathTest, RejectsAnUnknownForcedBackend) {

@@ -90,8 +90,7 @@ TEST(VideoRecorder, ReportsFfmpegFailuresWithThePath) {
     video.Close();
     FAIL() << "expected RenderError";
   } catch (const RenderError& e) {
-    EXPECT_NE(std::string(e.what()).find("'" + path + "'"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("'" + path + "'"), std::string::npos)
         << e.what();
   }
 }
@@ -105,8 +104,7 @@ TEST(VideoRecorder, SaysWhenFfmpegIsMissing) {
     VideoRecorder video(TempPath("missing.mp4").string(), 64, 48, 60);
     FAIL() << "expected RenderError";
   } catch (const RenderError& e) {
-    EXPECT_NE(std::string(e.what()).find("ffmpeg not found"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("ffmpeg not found"), std::string::npos)
         << e.what();
   }
 }

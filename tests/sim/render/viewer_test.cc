@@ -81,6 +81,8 @@ TEST_F(ViewerTest, HeadlessScreenshotOfTheTableSceneIsNotBlank) {
     GTEST_SKIP() << "scenes/table.xml does not exist yet";
   }
   Scene& scene = LoadFile("scenes/table.xml");
+  // a 4096^2 shadow map costs ~0.3 s to allocate and render in software
+  scene.model()->vis.quality.shadowsize = 1024;
   ScopedUnsetEnv no_display("DISPLAY");
   ViewerOptions options;
   options.headless = true;
@@ -196,8 +198,7 @@ TEST_F(ViewerTest, ScreenshotErrorsNameTheFile) {
     RunViewer(scene, options, {});
     FAIL() << "expected RenderError";
   } catch (const RenderError& e) {
-    EXPECT_NE(std::string(e.what()).find(options.screenshot),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find(options.screenshot), std::string::npos)
         << e.what();
   }
 }

@@ -19,36 +19,36 @@ using Rgba = std::array<float, 4>;
 
 // An arrow from `from` to `to` (world frame [m]).
 struct DecorArrow {
-  ik::Vec3 from{0.0};          // tail, world frame [m]
-  ik::Vec3 to{0.0};            // head, world frame [m]
-  double width = 0.008;        // shaft radius [m], > 0
+  ik::Vec3 from{0.0};    // tail, world frame [m]
+  ik::Vec3 to{0.0};      // head, world frame [m]
+  double width = 0.008;  // shaft radius [m], > 0
   Rgba rgba = {1.0f, 0.8f, 0.0f, 1.0f};
 };
 
 // A coordinate frame (an axis triad, a contact frame) drawn as red, green and
 // blue arrows along its x, y and z axes.
 struct DecorFrame {
-  ik::Vec3 p_WF{0.0};          // origin, world frame [m]
-  glm::dmat3 R_WF{1.0};        // orientation; columns are x, y, z in world
-  double length = 0.1;         // arrow length [m], > 0
-  double width = 0.005;        // arrow shaft radius [m], > 0
+  ik::Vec3 p_WF{0.0};    // origin, world frame [m]
+  glm::dmat3 R_WF{1.0};  // orientation; columns are x, y, z in world
+  double length = 0.1;   // arrow length [m], > 0
+  double width = 0.005;  // arrow shaft radius [m], > 0
 };
 
 // A sphere, e.g. a wrist target.
 struct DecorSphere {
-  ik::Vec3 p_W{0.0};           // centre, world frame [m]
-  double radius = 0.02;        // [m], > 0
+  ik::Vec3 p_W{0.0};     // centre, world frame [m]
+  double radius = 0.02;  // [m], > 0
   Rgba rgba = {1.0f, 0.2f, 0.7f, 0.8f};
-  std::string label;           // drawn next to the sphere when not empty
+  std::string label;  // drawn next to the sphere when not empty
 };
 
 // A segment between two points: a thin capsule, or a GL line.
 struct DecorSegment {
-  ik::Vec3 from{0.0};          // world frame [m]
-  ik::Vec3 to{0.0};            // world frame [m]
-  double width = 0.004;        // capsule radius [m]; line width [px] if line
+  ik::Vec3 from{0.0};    // world frame [m]
+  ik::Vec3 to{0.0};      // world frame [m]
+  double width = 0.004;  // capsule radius [m]; line width [px] if line
   Rgba rgba = {1.0f, 1.0f, 1.0f, 1.0f};
-  bool line = false;           // true: mjGEOM_LINE instead of a capsule
+  bool line = false;  // true: mjGEOM_LINE instead of a capsule
 };
 
 // What a caller wants drawn in one frame; refill (or Clear()) every frame.
@@ -94,10 +94,10 @@ DecorCount AddDecorations(const Decorations& decor, mjvScene* scene);
 
 // Draws every site whose name starts with "grip" as its grasp primitive
 // (CONTRACT "Grasp primitives"): cylinder/capsule, sphere, box or ellipsoid
-// from the site type and size (plus kGripMargin); `grip_edge*` as a thin capsule along site x
-// with half length size[0]; `grip_button*` as a small sphere plus an arrow
-// along site +z. Uses kGripRgba and ignores site group visibility. Same
-// maxgeom rule as AddDecorations.
+// from the site type and size (plus kGripMargin); `grip_edge*` as a thin
+// capsule along site x with half length size[0]; `grip_button*` as a small
+// sphere plus an arrow along site +z. Uses kGripRgba and ignores site group
+// visibility. Same maxgeom rule as AddDecorations.
 DecorCount AddGripPrimitives(const mjModel* model, const mjData* data,
                              mjvScene* scene);
 

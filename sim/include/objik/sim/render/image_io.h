@@ -22,10 +22,10 @@ void FlipRowsInPlace(int width, int height, std::vector<uint8_t>* rgb);
 
 // Statistics that tell a rendered picture from a blank one.
 struct ImageStats {
-  int pixels = 0;                  // width * height
-  double differ_fraction = 0;      // pixels whose RGB differs from pixel 0
-  double stddev = 0;               // of all channel values, in [0, 127.5]
-  int distinct_colors = 0;         // distinct RGB triples
+  int pixels = 0;              // width * height
+  double differ_fraction = 0;  // pixels whose RGB differs from pixel 0
+  double stddev = 0;           // of all channel values, in [0, 127.5]
+  int distinct_colors = 0;     // distinct RGB triples
 };
 
 // Computes ImageStats of a packed RGB image (3*width*height bytes). Throws

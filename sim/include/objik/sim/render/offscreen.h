@@ -73,8 +73,9 @@ class OffscreenRenderer {
   void SetCamera(const CameraPose& pose) { camera_ = MakeFreeCamera(pose); }
   // MuJoCo's visualisation options (groups, frames, contact points, ...).
   mjvOption& option() { return option_; }
-  // The abstract scene of the last frame.
-  const mjvScene& scene() const { return scene_; }
+  // The abstract scene of the last frame; its flags (mjRND_SHADOW,
+  // mjRND_REFLECTION, ...) may be changed between frames.
+  mjvScene& scene() { return scene_; }
   // The GL context (backend and description).
   const GlContext& gl() const { return *gl_; }
 
@@ -93,6 +94,10 @@ class OffscreenRenderer {
 
 // Capacity of the renderer's and viewer's mjvScene (model plus decor geoms).
 inline constexpr int kSceneMaxGeom = 10000;
+
+// Turns shadows and reflections off: about 3-4x faster with software GL
+// (llvmpipe), at the cost of depth cues.
+void UseFastRendering(mjvScene* scene);
 
 }  // namespace objik::sim
 

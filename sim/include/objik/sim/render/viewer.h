@@ -17,17 +17,18 @@ inline constexpr int kViewerFps = 60;
 
 // How the viewer runs.
 struct ViewerOptions {
-  bool headless = false;   // offscreen rendering, no window; DISPLAY unneeded
-  int frames = 0;          // frames to show, >= 0; 0: until the window closes
-                           // (headless: render the initial state once)
-  std::string screenshot;  // PNG of the last frame; "" for none
-  std::string record;      // video of all frames at kViewerFps; "" for none
-  int width = 1280;        // window / image width [px], > 0 (even to record)
-  int height = 720;        // window / image height [px], > 0 (even to record)
-  CameraPose camera;       // initial free camera
-  bool paused = false;     // interactive: start paused
-  bool show_grips = true;  // draw grip primitives (AddGripPrimitives)
+  bool headless = false;     // offscreen rendering, no window; DISPLAY unneeded
+  int frames = 0;            // frames to show, >= 0; 0: until the window closes
+                             // (headless: render the initial state once)
+  std::string screenshot;    // PNG of the last frame; "" for none
+  std::string record;        // video of all frames at kViewerFps; "" for none
+  int width = 1280;          // window / image width [px], > 0 (even to record)
+  int height = 720;          // window / image height [px], > 0 (even to record)
+  CameraPose camera;         // initial free camera
+  bool paused = false;       // interactive: start paused
+  bool show_grips = true;    // draw grip primitives (AddGripPrimitives)
   bool show_overlay = true;  // sim time, paused state, selection text
+  bool fast_render = false;  // no shadows or reflections (UseFastRendering)
   std::string title = "objik view";  // window title
 };
 

@@ -36,14 +36,14 @@ DecorCount DecorateScene(const Scene& sim, const ViewerOptions& options,
 
 // What the overlay shows.
 struct OverlayInfo {
-  double time = 0;          // sim time [s]
-  bool paused = false;      // simulation paused
-  int selected_body = -1;   // > 0: a selected body
-  std::string body_name;    // its name ("" if unnamed)
-  std::string object_state; // ViewerHooks::object_state text
-  int dropped_geoms = 0;    // decor geoms that did not fit into the scene
-  bool help = false;        // show the controls (F1)
-  bool interactive = false; // window: also the run state and the F1 hint
+  double time = 0;           // sim time [s]
+  bool paused = false;       // simulation paused
+  int selected_body = -1;    // > 0: a selected body
+  std::string body_name;     // its name ("" if unnamed)
+  std::string object_state;  // ViewerHooks::object_state text
+  int dropped_geoms = 0;     // decor geoms that did not fit into the scene
+  bool help = false;         // show the controls (F1)
+  bool interactive = false;  // window: also the run state and the F1 hint
 };
 
 // Draws the overlay with mjr_overlay into `viewport`.
