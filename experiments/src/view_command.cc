@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "commands.h"
+#include "grasp_decorations.h"
 #include "objik/exp/cli.h"
 #include "objik/sim/errors.h"
 #include "objik/sim/render/viewer.h"
@@ -74,6 +75,16 @@ int RunView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
     PlayClip(world.get(), args.clip);
   };
   hooks.object_state = [&world](int body) { return ObjectState(*world, body); };
+  const std::vector<ik::Skeleton> skeletons = IdentifyAll(*world);
+  for (size_t i = 0; i < skeletons.size(); ++i) {
+    if (!skeletons[i].ok) {
+      err << "objik view: character '" << world->characters()[i]->RootName()
+          << "' not identified: " << skeletons[i].reason << "\n";
+    }
+  }
+  hooks.decorate = [&world, &skeletons](sim::Decorations* decor) {
+    AddGraspDecorations(*world, skeletons, decor);
+  };
   const int code = sim::RunViewer(world->scene(), viewer, hooks);
   if (code == 0 && !args.screenshot.empty()) {
     out << "wrote " << args.screenshot << "\n";

@@ -6,6 +6,7 @@
 #include <glm/gtx/quaternion.hpp>
 
 #include "arm_ik_solvers.h"
+#include "fast_atan2.h"
 
 namespace objik::ik {
 namespace {
@@ -23,8 +24,10 @@ bool Finite(const Quat& q) {
          std::isfinite(q.z);
 }
 
+// |v| within kUnitTolerance of 1 (|v|² − 1 ≈ 2(|v| − 1); no square root).
+// False for a non-finite v (the comparison with NaN fails).
 bool Unit(const Vec3& v) {
-  return Finite(v) && std::abs(glm::length(v) - 1) < kUnitTolerance;
+  return std::abs(glm::dot(v, v) - 1) < 2 * kUnitTolerance;
 }
 
 bool UnitPair(const Vec3& a, const Vec3& b) {
@@ -39,9 +42,12 @@ bool ValidRig(const ArmRig& rig) {
          rig.hand_thickness >= 0 && std::isfinite(rig.elbow_rest_rad);
 }
 
-// Signed angle of the rotation about `axis` left in q (its twist) [rad].
+// Signed angle of the rotation about `axis` left in q (its twist) [rad],
+// in [−π, π] whatever the sign of q.
 double TwistAngle(const Quat& q, const Vec3& axis) {
-  return 2 * std::atan2(glm::dot(Vec3(q.x, q.y, q.z), axis), q.w);
+  const double sign = q.w < 0 ? -1.0 : 1.0;
+  return 2 * internal::FastAtan2(sign * glm::dot(Vec3(q.x, q.y, q.z), axis),
+                                 sign * q.w);
 }
 
 }  // namespace
@@ -111,14 +117,19 @@ WristAngles ComputeWristAngles(Arm arm, const ArmRig& rig,
   const Vec3 U = (arm == Arm::kLeft ? -1.0 : 1.0) * glm::cross(L, B);
   // where the fingers point now: extension and deviation
   const Vec3 l = R_rel * L;
+  const double l_long = glm::dot(l, L);
+  const double l_back = glm::dot(l, B);
   WristAngles angles;
-  angles.ext_deg = std::atan2(glm::dot(l, B), glm::dot(l, L)) * kRadToDeg;
+  // (FastAtan2: within 2e-15 rad of std::atan2, a quarter of the cost)
+  angles.ext_deg = internal::FastAtan2(l_back, l_long) * kRadToDeg;
   angles.ulnar_deg =
-      std::atan2(glm::dot(l, U), std::hypot(glm::dot(l, L), glm::dot(l, B))) *
+      internal::FastAtan2(glm::dot(l, U),
+                          std::sqrt(l_long * l_long + l_back * l_back)) *
       kRadToDeg;
-  // twist: what is left after the shortest swing that takes L to l
-  const Quat swing = glm::rotation(L, l);
-  angles.twist_deg = TwistAngle(glm::conjugate(swing) * R_rel, L) * kRadToDeg;
+  // twist: what is left after the shortest swing that takes L to l. With
+  // R_rel = swing · twist, the swing's axis ⟂ L and its w ≥ 0, the twist
+  // angle is read off R_rel directly (swing–twist decomposition).
+  angles.twist_deg = TwistAngle(R_rel, L) * kRadToDeg;
   return angles;
 }
 
@@ -132,8 +143,12 @@ void FinishArmIkResult(const ArmIkJob& job, const ArmPose& pose,
   result->reached = glm::length(result->p_WW - job.p_WT) <= tolerance;
   const Vec3 upper = pose.R_WU * job.rig.upper_dir_U;
   const Vec3 fore = pose.R_WF * job.rig.fore_dir_F;
+  // the angle between the bones (atan2 of |cross| and dot: accurate also
+  // near straight, where acos of a dot product is not)
   result->elbow_flex_deg =
-      std::acos(std::clamp(glm::dot(upper, fore), -1.0, 1.0)) * kRadToDeg;
+      internal::FastAtan2(glm::length(glm::cross(upper, fore)),
+                          glm::dot(upper, fore)) *
+      kRadToDeg;
   const WristAngles wrist = ComputeWristAngles(job.arm, job.rig, pose);
   result->wrist_ext_deg = wrist.ext_deg;
   result->wrist_ulnar_deg = wrist.ulnar_deg;

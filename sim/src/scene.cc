@@ -133,6 +133,12 @@ std::string Scene::SiteName(int site) const {
   return name ? name : "";
 }
 
+double Scene::Numeric(const std::string& name, double fallback) const {
+  const int id = mj_name2id(model_.get(), mjOBJ_NUMERIC, name.c_str());
+  if (id < 0 || model_->numeric_size[id] < 1) return fallback;
+  return model_->numeric_data[model_->numeric_adr[id]];
+}
+
 int Scene::WarningCount() const {
   int count = 0;
   for (int i = 0; i < mjNWARNING; ++i) count += data_->warning[i].number;

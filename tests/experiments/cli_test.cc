@@ -97,9 +97,6 @@ TEST(Cli, ZeroSizeGripSiteIsARuntimeErrorNamingTheSite) {
 }
 
 TEST(Cli, CommandsOfLaterIssuesSaySoAndFail) {
-  Result identify = Objik({"identify", Source("scenes/table.xml")});
-  EXPECT_EQ(identify.code, kExitRuntimeError);
-  EXPECT_NE(identify.err.find("not implemented yet"), std::string::npos);
   Result reach = Objik({"run", "reach"});
   EXPECT_EQ(reach.code, kExitRuntimeError);
   EXPECT_NE(reach.err.find("not implemented yet"), std::string::npos);

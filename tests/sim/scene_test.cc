@@ -54,6 +54,14 @@ TEST_F(MujocoTest, MissingFileIsASceneError) {
   EXPECT_THROW(Scene::FromFile("/no/such/scene.xml"), SceneError);
 }
 
+TEST_F(MujocoTest, CustomNumericsAreReadWithAFallback) {
+  Scene& scene = Load(R"(
+<mujoco><custom><numeric name="objik_hand_thickness" data="0.03"/></custom>
+  <worldbody/></mujoco>)");
+  EXPECT_DOUBLE_EQ(scene.Numeric("objik_hand_thickness", 0), 0.03);
+  EXPECT_DOUBLE_EQ(scene.Numeric("missing", 7), 7);
+}
+
 TEST_F(MujocoTest, MujocoErrorThrowsInsteadOfExit) {
   InstallMujocoHandlers();
   EXPECT_THROW(mju_error("provoked"), MujocoError);

@@ -35,7 +35,9 @@ struct ArmRig {
 struct ArmBones {
   bool ok = false;
   std::string reason;                 // why not ok, for the user
-  std::vector<BoneId> clavicles;      // from the spine outward (>= 1)
+  std::vector<BoneId> clavicles;      // from the spine outward; >= 1 in
+                                      // the thesis, empty for an upper arm
+                                      // that hangs on the spine (robots)
   BoneId upper_arm = kNoBone;
   BoneId forearm = kNoBone;           // the elbow bone
   std::vector<BoneId> twist;          // extra forearm (twist) bones
@@ -51,13 +53,17 @@ struct Skeleton {
   bool ok = false;            // both arms identified
   std::string reason;         // why not ok
   BoneId root = kNoBone;
-  std::vector<BoneId> spine;  // bottom-up, from the bone that carries the legs
-                              // (or the root) to the head
+  std::vector<BoneId> spine;  // bottom-up, from the bone above the one that
+                              // carries the legs (or from the root for a rig
+                              // without legs) through arms_bone to the head
   BoneId legs_bone = kNoBone; // kNoBone for a rig without legs
   BoneId arms_bone = kNoBone;
   ArmBones arms[2];           // indexed by Arm::kRight (0), Arm::kLeft (1)
   BodyAxes axes_rest;         // body axes in the rest (identification) pose
   Vec3 up_rest{0, 0, 1};      // rest-pose up axis (CARRY_STEADY), world
+  // up_rest in the character's own frame (Character::Rotation()), so that it
+  // follows only the character's overall rotation (SPEC §2 CARRY_STEADY).
+  Vec3 up_in_character{0, 0, 1};
   // The body axes expressed in the arms bone's frame (constant), so that
   // CurrentBodyAxes can follow the animated pose.
   BodyAxes axes_in_arms_bone;
@@ -70,7 +76,17 @@ struct IdentifyOptions {
 };
 
 // Identifies the skeleton in the character's current pose (take it in the
-// rest pose). Never throws: failures come back as ok = false with a reason.
+// rest pose). Never throws: failures come back as ok = false with a reason
+// that names the bone at fault. Beyond the thesis (SPEC §3): the hip need not
+// be the root (the spine is then walked through parents), a rig without legs,
+// arms without clavicles, twist bones in series (single-child bones between
+// forearm and hand, at most 2), hands without fingers (hand_len = the hand
+// bone's length, long axis = the forearm's); an arm whose forearm has no
+// child is refused (no hand to place). Left and right come from geometry
+// only: the front is told by the toes (ahead of the hips), else the thumbs,
+// else bent rest-pose elbows, else the host's elbow hinge hints (positive =
+// flexion); right = forward × up. A one-finger hand is not supported (it
+// reads as a series twist bone).
 Skeleton IdentifySkeleton(const Character& character,
                           const IdentifyOptions& options = {});
 

@@ -60,6 +60,10 @@ class Scene {
   std::string JointName(int joint) const;
   std::string SiteName(int site) const;
 
+  // The first value of the <custom><numeric> named `name`, or `fallback`
+  // when the scene has none.
+  double Numeric(const std::string& name, double fallback) const;
+
   // Total number of MuJoCo warnings raised on this data (sum over
   // mjData::warning[i].number).
   int WarningCount() const;
