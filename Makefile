@@ -28,6 +28,7 @@ build-asan: deps $(ASAN_BUILD)/CMakeCache.txt
 # The default experiment suite, then a picture of the default scene.
 run: build
 	$(BUILD)/bin/objik run all
+	mkdir -p results/latest
 	EGL_PLATFORM=surfaceless $(BUILD)/bin/objik view scenes/table.xml --headless \
 	  --frames 60 --screenshot results/latest/table.png
 

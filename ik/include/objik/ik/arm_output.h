@@ -1,0 +1,102 @@
+// From an arm IK result (world rotations) to the parent-local rotations sent
+// with Character::SetBone (SPEC §1, §3, §5.8.3): upper arm, forearm, every
+// twist bone (with its share of the hand twist), hand and fingers.
+#ifndef OBJIK_IK_ARM_OUTPUT_H_
+#define OBJIK_IK_ARM_OUTPUT_H_
+
+#include <string>
+#include <vector>
+
+#include "objik/ik/arm_ik.h"
+#include "objik/ik/character.h"
+#include "objik/ik/hand_rig.h"
+#include "objik/ik/skeleton.h"
+#include "objik/ik/types.h"
+
+namespace objik::ik {
+
+// Which part of the arm a slot belongs to (bit mask values).
+enum SlotGroup : unsigned {
+  kGroupArm = 1,      // upper arm, forearm
+  kGroupTwist = 2,    // extra forearm (twist) bones
+  kGroupHand = 4,     // the hand bone
+  kGroupFingers = 8,  // finger bones
+  kGroupAll = 15,
+};
+
+// One bone the framework may send.
+struct ArmSlot {
+  BoneId bone = kNoBone;
+  SlotGroup group = kGroupArm;
+  BoneFlag flag = BoneFlag::kArm;  // as sent with SetBone
+  Vec3 p_P_rest{0.0};              // rest origin in the parent frame [m]
+  Quat R_P_rest{1, 0, 0, 0};       // rest rotation in the parent frame
+};
+
+// Parent-local rotations of every slot of an ArmOutputRig, by slot index.
+using SlotRotations = std::vector<Quat>;
+
+// Rest data to turn world arm poses into SetBone calls, measured once.
+// Slots: 0 upper arm, 1 forearm, 2 .. 2+n-1 twist bones, then the hand,
+// then the fingers (thumb first, knuckle by knuckle).
+struct ArmOutputRig {
+  bool ok = false;
+  std::string reason;  // why not ok
+  Arm arm = Arm::kRight;
+  ArmBones bones;      // from IdentifySkeleton
+  HandRig hand;        // fingers (BuildHandRig)
+  std::vector<ArmSlot> slots;
+  int twist_count = 0;
+  int hand_slot = 2;
+  // Twist bone frames in the forearm frame at rest (twist_count).
+  std::vector<Quat> R_FT_rest;
+  // Twist bone origins in the forearm frame at rest [m] (twist_count); a
+  // parallel twist bone is sent the translation that keeps it there.
+  std::vector<Vec3> p_FT_rest;
+  // Fraction of the hand twist each twist bone turns by, relative to the
+  // forearm (twist_count). Series: i/n (the last carries all, the hand
+  // none). Parallel (ordered from the elbow): i/(n+1), the hand all.
+  std::vector<double> twist_share;
+  // Finger slot of (finger, knuckle), -1 if unused.
+  std::array<std::array<int, kPoseKnuckles>, kPoseFingers> finger_slot;
+};
+
+// Measures an arm for output in the character's current (rest) pose.
+// ok = false with a reason when the skeleton's arm was not identified.
+ArmOutputRig BuildArmOutputRig(const Character& character,
+                               const Skeleton& skeleton, Arm arm);
+
+// Writes the parent-local rotations of the arm, twist and hand slots into
+// `out` (resized to the slot count) so that the bones' world rotations are
+// pose.R_WU, pose.R_WF and pose.R_WH, the twist bones turned by their share
+// of `wrist_twist_deg` about the neutral hand's long axis. `R_W_parent` is
+// the current world rotation of the upper arm's parent bone.
+void ArmLocalFromWorld(const ArmOutputRig& rig, const ArmPose& pose,
+                       double wrist_twist_deg, const Quat& R_W_parent,
+                       SlotRotations* out);
+
+// World rotation of twist bone i for this pose (for checks and rendering).
+Quat TwistBoneWorld(const ArmOutputRig& rig, const ArmPose& pose,
+                    double wrist_twist_deg, int i);
+
+// Writes the finger slots of `out` from an ApplyGripPoseJob result.
+void FingerLocalFromGrip(const ArmOutputRig& rig,
+                         const FingerRotations& rotations, SlotRotations* out);
+
+// Reads every slot's current parent-local rotation from the character.
+SlotRotations ReadSlotRotations(const Character& character,
+                                const ArmOutputRig& rig);
+
+// Sends the slots whose group is in `groups` (SlotGroup bits), in slot
+// order (parents before children), with their rest translations (parallel
+// twist bones: where the forearm's rotation in `rotations` carries them).
+void SendSlots(Character* character, const ArmOutputRig& rig,
+               const SlotRotations& rotations, unsigned groups);
+
+// The palm point (HandRig::p_H_palm) for a wrist position and hand
+// rotation (where the contact point lies when the hand grips, SPEC §4).
+Vec3 PalmPoint(const ArmOutputRig& rig, const Vec3& p_WW, const Quat& R_WH);
+
+}  // namespace objik::ik
+
+#endif  // OBJIK_IK_ARM_OUTPUT_H_
