@@ -11,41 +11,21 @@
 
 #include "objik/exp/cli.h"
 
+#include "cli_runner.h"
+
 namespace objik::exp {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct Result {
-  int code;
-  std::string out;
-  std::string err;
-};
-
-Result Objik(std::vector<std::string> args) {
-  args.insert(args.begin(), "objik");
-  std::vector<const char*> argv;
-  for (const std::string& arg : args) argv.push_back(arg.c_str());
-  std::ostringstream out, err;
-  const int code = RunCli(static_cast<int>(argv.size()), argv.data(), out, err);
-  return {code, out.str(), err.str()};
-}
-
-std::string Source(const std::string& relative) {
-  return std::string(OBJIK_SOURCE_DIR) + "/" + relative;
-}
+using testing::Objik;
+using testing::OneLine;
+using testing::Result;
+using testing::Source;
 
 std::string WriteScene(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::temp_directory_path() / "objik_identify_test";
-  fs::create_directories(dir);
-  const fs::path path = dir / name;
-  std::ofstream(path) << text;
-  return path.string();
-}
-
-bool OneLine(const std::string& text) {
-  return !text.empty() && text.find('\n') == text.size() - 1;
+  return testing::WriteScene("objik_identify_test", name, text);
 }
 
 // A world child of 9 bodies in a chain: a candidate, but no humanoid.
