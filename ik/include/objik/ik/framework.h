@@ -1,0 +1,125 @@
+// The framework of SPEC §2: owns every running interaction (one solver per
+// character–object–arm), addressed by an integer id. The host calls
+// Update(dt) once per frame after its own animation and physics.
+#ifndef OBJIK_IK_FRAMEWORK_H_
+#define OBJIK_IK_FRAMEWORK_H_
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "objik/ik/arm_ik.h"
+#include "objik/ik/character.h"
+#include "objik/ik/object.h"
+#include "objik/ik/reach_motion.h"
+#include "objik/ik/types.h"
+
+namespace objik::ik {
+
+// The actions of SPEC §2 (§5.4.1). Release is TerminateInteraction.
+enum class Action { kGrab, kHold, kCarry, kCarrySteady, kCarryAsIs };
+
+// Returns "grab", "hold", "carry", "carry_steady" or "carry_as_is".
+const char* ActionName(Action action);
+
+// When the arm solution is recomputed (SPEC §8).
+enum class RecomputePolicy {
+  kThesisRules,  // phase 1 never, phase 2 measure/threshold/counter, else on
+                 // any change
+  kEveryFrame,   // every frame of every phase (for comparisons)
+};
+
+// Severity of a log message.
+enum class LogLevel { kInfo, kWarning, kError };
+
+// Where the framework's messages go (the host may route them to stderr or a
+// logging library); none by default.
+using LogSink = std::function<void(LogLevel level, const std::string& message)>;
+
+// Phase 2 change measure = |Δp_object| + |Δp_shoulder| + kRotationToMeters ×
+// (Δangle_object + Δangle_body) [m], against the state of the last solve.
+inline constexpr double kRotationToMeters = 0.3;  // SPEC §8 (a lever arm)
+// Above: recompute at once (SPEC §8 threshold).
+inline constexpr double kRecomputeThreshold_m = 0.01;  // SPEC §8
+// Below the threshold, a change recomputes after this many frames.
+inline constexpr int kRecomputeFrames = 5;  // SPEC §8 frame counter
+// Anything above this counts as a change (phase 3, HOLD, CARRY).
+inline constexpr double kAnyChange_m = 1e-9;
+// Fingers opening / closing again while holding [s] (SPEC §2 out of reach).
+inline constexpr double kFingerChange_s = 0.2;
+// Consecutive frames of bad input (NaN poses) after which an interaction is
+// ended (STYLE.md tier 2: severe errors end it).
+inline constexpr int kMaxBadFrames = 10;
+// CARRY with BOTH: the object's contact midpoint sits this far in front of
+// and below the shoulders' midpoint (× upper + forearm length).
+inline constexpr double kBothCarryForward = 0.55;  // SPEC §2 "suitable"
+inline constexpr double kBothCarryDown = 0.3;      // SPEC §2 "suitable"
+
+// A snapshot of one interaction for hosts and experiments.
+struct InteractionInfo {
+  bool alive = false;
+  Action action = Action::kGrab;
+  ReachPhase phase = ReachPhase::kDone;  // GRAB only
+  bool reached = false;       // the last solve reached its target
+  bool grabbed = false;       // HasGrabbed
+  bool places_object = false; // this interaction sets the object's pose
+  int recomputes = 0;         // arm solutions computed (all arms)
+  double elapsed_s = 0;       // since NewInteraction
+  std::string last_error;     // last running error, "" if none
+};
+
+// Owns the interactions. Not thread-safe; characters and objects are not
+// owned and must outlive the interactions that use them.
+class Framework {
+ public:
+  Framework();
+  ~Framework();
+  Framework(const Framework&) = delete;
+  Framework& operator=(const Framework&) = delete;
+
+  // Starts an interaction (SPEC §2). Returns its id (>= 0), or a negative id
+  // when refused (null pointers, skeleton not identified, object without
+  // primitives, non-finite poses); RefusalReason tells why. An invalid
+  // primitive index falls back to 0; duration [s] is the GRAB's length.
+  int NewInteraction(Character* character, Object* object,
+                     double duration = 0.6, Arm arm = Arm::kRight,
+                     Action action = Action::kGrab, int primitive_index = 0,
+                     int direction = 0, int left_primitive_index = -1);
+  // Why a negative id was refused ("" for other ids).
+  std::string RefusalReason(int id) const;
+  // True once the hand closed on the object (stays true).
+  bool HasGrabbed(int id) const;
+  // Switches a running interaction; false for a dead id.
+  bool SetAction(int id, Action action);
+  // Stops sending bones; the host blends back; IKStopCarrying when the
+  // object is no longer placed. False for a dead id.
+  bool TerminateInteraction(int id);
+  // Object (its nearest primitive's wrist target) within reach of that
+  // shoulder (BOTH: of both). False when the character cannot be identified.
+  bool IsInReach(Character* character, Object* object, Arm arm);
+  // Palm point of the (right, for BOTH) hand; the wrist when the hand has
+  // no fingers; NaN for a dead id.
+  Vec3 HandPosition(int id) const;
+  // Advances every interaction by dt [s] and sends the bones. Never throws.
+  void Update(double dt);
+
+  // Recompute rules (SPEC §8).
+  void SetRecomputePolicy(RecomputePolicy policy);
+  // Arm solver used for every solve (analytic by default).
+  void SetIkMethod(IkMethod method);
+  // Sink for running errors and notes.
+  void SetLogSink(LogSink sink);
+  // State of an interaction (alive = false for a dead or refused id).
+  InteractionInfo Info(int id) const;
+  // Arm solutions computed by all interactions so far.
+  int TotalRecomputes() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace objik::ik
+
+#endif  // OBJIK_IK_FRAMEWORK_H_

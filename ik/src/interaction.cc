@@ -1,0 +1,296 @@
+// Interactions: grasp, arm solve, GRAB and HOLD (SPEC §2, §7, §8).
+#include "interaction.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "objik/ik/grip_pose.h"
+#include "objik/ik/rotation.h"
+
+namespace objik::ik::internal {
+namespace {
+
+bool Finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+bool Finite(const Quat& q) {
+  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) &&
+         std::isfinite(q.z);
+}
+
+// Wrist target for a contact frame (SPEC §4).
+Vec3 WristTarget(const ArmRig& rig, const Vec3& p_WC, const Vec3& long_W,
+                 const Vec3& back_W) {
+  return p_WC - kWristBackFactor * rig.hand_len * long_W +
+         kWristOutFactor * rig.hand_thickness * back_W;
+}
+
+// Finger slots of `rig` filled with `pose`, others with the rest rotation.
+SlotRotations FingerSlots(const ArmOutputRig& rig, const HandPose& pose,
+                          const Vec3& long_H, const Vec3& back_H) {
+  SlotRotations out(rig.slots.size());
+  for (size_t i = 0; i < rig.slots.size(); ++i) out[i] = rig.slots[i].R_P_rest;
+  if (rig.hand.fingers.finger_count == 0) return out;
+  ApplyGripPoseJob job;
+  job.pose = pose;
+  job.hand_long_H = long_H;
+  job.hand_back_H = back_H;
+  job.fingers = rig.hand.fingers;
+  const FingerRotations fr = job.Run();
+  if (fr.status == IkStatus::kOk) FingerLocalFromGrip(rig, fr, &out);
+  return out;
+}
+
+// Copies the slots of `groups` from `from` into `to`.
+void CopyGroups(const ArmOutputRig& rig, const SlotRotations& from,
+                unsigned groups, SlotRotations* to) {
+  for (size_t i = 0; i < rig.slots.size(); ++i) {
+    if (rig.slots[i].group & groups) (*to)[i] = from[i];
+  }
+}
+
+// How far the elbow and the wrist travel between two arm poses, estimated
+// from the bone rotations (arc lengths) [m]: splits the reach's progress.
+double PoseDistance(const ArmRig& a, const ArmPose& p, const ArmPose& q) {
+  return a.upper_len * RotationAngle(p.R_WU, q.R_WU) +
+         (a.upper_len + a.fore_len) * RotationAngle(p.R_WF, q.R_WF);
+}
+
+}  // namespace
+
+void Log(const Context& ctx, LogLevel level, const std::string& message) {
+  if (ctx.log != nullptr && *ctx.log) (*ctx.log)(level, message);
+}
+
+bool Sense(const Interaction& in, const ArmSolver& s, Sensed* out,
+           std::string* why) {
+  const Character& c = *in.ch->character;
+  const ArmBones& b = s.rig->bones;
+  out->p_WO = in.object->Position();
+  out->R_WO = in.object->Rotation();
+  out->p_WS = c.BonePosition(b.upper_arm);
+  out->R_WA = c.BoneRotation(in.ch->skeleton.arms_bone);
+  out->R_W_parent = c.BoneRotation(c.Parent(b.upper_arm));
+  if (!Finite(out->p_WO) || !Finite(out->R_WO)) {
+    *why = "object '" + in.object->Name() + "' has a non-finite pose";
+    return false;
+  }
+  if (!Finite(out->p_WS) || !Finite(out->R_WA) || !Finite(out->R_W_parent)) {
+    *why = "character has a non-finite shoulder or body pose";
+    return false;
+  }
+  out->axes = CurrentBodyAxes(in.ch->skeleton, c);
+  out->R_WO = glm::normalize(out->R_WO);
+  return true;
+}
+
+bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s) {
+  const ArmRig& rig = s->rig->bones.rig;
+  GraspJob job;
+  job.primitive = in.object->Primitives()[s->primitive];
+  job.p_WO = st.p_WO;
+  job.R_WO = st.R_WO;
+  job.arm = s->arm;
+  job.axes = st.axes;
+  job.p_WS = st.p_WS;
+  job.upper_len = rig.upper_len;
+  job.hand_len = rig.hand_len;
+  job.hand_thickness = rig.hand_thickness;
+  job.direction = s->direction;
+  const GraspResult g = job.Run();
+  if (g.status != IkStatus::kOk) return false;
+  s->grasp = g;
+  return true;
+}
+
+ArmIkResult SolveArm(const Context& ctx, const Interaction& in,
+                     const Sensed& st, const ArmSolver& s, const Vec3& p_WT,
+                     const Vec3& long_W, const Vec3& back_W) {
+  const Character& c = *in.ch->character;
+  const ArmBones& b = s.rig->bones;
+  ArmIkJob job;
+  job.arm = s.arm;
+  job.axes = st.axes;
+  job.p_WS = st.p_WS;
+  job.p_WT = p_WT;
+  job.hand_long_W = long_W;
+  job.hand_back_W = back_W;
+  job.rig = b.rig;
+  job.method = ctx.method;
+  job.start = {c.BoneRotation(b.upper_arm), c.BoneRotation(b.forearm),
+               c.BoneRotation(b.hand)};
+  return job.Run();
+}
+
+void PlanFingers(ArmSolver* s) {
+  const ArmRig& a = s->rig->bones.rig;
+  GripPoseJob job;
+  job.type = s->grasp.pose;
+  job.size_m = s->grasp.size_m;
+  const GripPoseResult grip = job.Run();
+  if (grip.status != IkStatus::kOk) return;
+  s->closed = FingerSlots(*s->rig, grip.closed, a.hand_long_H, a.hand_back_H);
+  s->open = FingerSlots(*s->rig, grip.open, a.hand_long_H, a.hand_back_H);
+}
+
+void GlueGrasp(const Sensed& st, ArmSolver* s) {
+  const Quat R_OW = glm::conjugate(st.R_WO);
+  s->glue.p_OC = R_OW * (s->grasp.p_WC - st.p_WO);
+  s->glue.long_O = R_OW * s->grasp.hand_long_W;
+  s->glue.back_O = R_OW * s->grasp.hand_back_W;
+}
+
+void GluedWorld(const Sensed& st, const Glue& g, Vec3* p_WC, Vec3* long_W,
+                Vec3* back_W) {
+  *p_WC = st.p_WO + st.R_WO * g.p_OC;
+  *long_W = glm::normalize(st.R_WO * g.long_O);
+  const Vec3 b = st.R_WO * g.back_O;
+  *back_W = glm::normalize(b - glm::dot(b, *long_W) * *long_W);
+}
+
+double ChangeMeasure(const Sensed& a, const Sensed& b) {
+  return glm::length(a.p_WO - b.p_WO) + glm::length(a.p_WS - b.p_WS) +
+         kRotationToMeters *
+             (RotationAngle(a.R_WO, b.R_WO) + RotationAngle(a.R_WA, b.R_WA));
+}
+
+bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
+              ArmSolver* s, bool start) {
+  if (!SolveGrasp(*in, st, s)) {
+    in->last_error = "grasp of primitive " + std::to_string(s->primitive) +
+                     " failed (primitive at the shoulder or bad input)";
+    return false;
+  }
+  GlueGrasp(st, s);
+  PlanFingers(s);
+  const GraspResult& g = s->grasp;
+  const ArmIkResult fin =
+      SolveArm(ctx, *in, st, *s, g.p_WT, g.hand_long_W, g.hand_back_W);
+  if (fin.status != IkStatus::kOk) {
+    in->last_error = "arm IK refused its input";
+    return false;
+  }
+  s->reached = fin.reached;
+  const Character& c = *in->ch->character;
+  const ArmOutputRig& rig = *s->rig;
+  if (start) s->p_start_wrist = c.BonePosition(rig.bones.hand);
+  const ArmRig& a = rig.bones.rig;
+  const Vec3 via = PullInPoint(s->p_start_wrist, g.p_WT, st.p_WS,
+                               a.upper_len + a.fore_len);
+  const Vec3 pre = ApproachPoint(s->p_start_wrist, g.p_WT, g.hand_long_W);
+  ArmIkResult ik_via = SolveArm(ctx, *in, st, *s, via, g.hand_long_W,
+                                g.hand_back_W);
+  ArmIkResult ik_pre = SolveArm(ctx, *in, st, *s, pre, g.hand_long_W,
+                                g.hand_back_W);
+  if (ik_via.status != IkStatus::kOk) ik_via = fin;
+  if (ik_pre.status != IkStatus::kOk) ik_pre = fin;
+  ReachKeys keys;
+  const double twist = fin.wrist_twist_deg;
+  ArmLocalFromWorld(rig, ik_via.pose, twist, st.R_W_parent, &keys.pull_in);
+  ArmLocalFromWorld(rig, ik_pre.pose, twist, st.R_W_parent, &keys.extend);
+  ArmLocalFromWorld(rig, fin.pose, twist, st.R_W_parent, &keys.final_pose);
+  ArmPose rough = fin.pose;
+  rough.R_WH = fin.pose.R_WF * a.R_FH_rest *
+               glm::angleAxis(twist * M_PI / 180, a.hand_long_H);
+  ArmLocalFromWorld(rig, rough, twist, st.R_W_parent, &keys.hand_rough);
+  keys.open = s->open.empty() ? keys.final_pose : s->open;
+  keys.closed = s->closed.empty() ? keys.final_pose : s->closed;
+  keys.close = s->reached;
+  if (start) {
+    const ArmPose now{c.BoneRotation(rig.bones.upper_arm),
+                      c.BoneRotation(rig.bones.forearm),
+                      c.BoneRotation(rig.bones.hand)};
+    const std::array<double, 3> path{PoseDistance(a, now, ik_via.pose),
+                                     PoseDistance(a, ik_via.pose, ik_pre.pose),
+                                     PoseDistance(a, ik_pre.pose, fin.pose)};
+    s->sent = ReadSlotRotations(c, rig);
+    s->motion.Start(rig, s->sent, keys, PlanReachTiming(in->duration, path));
+  } else {
+    s->motion.Retarget(keys, in->t);
+  }
+  s->snap = st;
+  s->moved_in_pull = false;
+  s->counter = 0;
+  ++in->recomputes;
+  return true;
+}
+
+bool StepGrab(const Context& ctx, Interaction* in, ArmSolver* s,
+              const Sensed& st) {
+  const ReachPhase phase = s->motion.PhaseAt(in->t);
+  if (phase == ReachPhase::kDone && in->t >= in->duration && !s->reached) {
+    // out of reach after the motion: keep tracking like HOLD, fingers open
+    StepHold(ctx, in, s, st, false);
+    return s->fingers_shut && s->finger_t0 < 0;
+  }
+  const double m = ChangeMeasure(s->snap, st);
+  bool recompute = false;
+  if (ctx.policy == RecomputePolicy::kEveryFrame) {
+    recompute = true;
+  } else if (phase == ReachPhase::kPullIn) {
+    if (m > kAnyChange_m) s->moved_in_pull = true;  // solved after phase 1
+  } else if (phase == ReachPhase::kExtend) {
+    if (s->moved_in_pull || m > kRecomputeThreshold_m) {
+      recompute = true;
+    } else if (m > kAnyChange_m && ++s->counter >= kRecomputeFrames) {
+      recompute = true;
+    }
+  } else {
+    recompute = m > kAnyChange_m;
+  }
+  if (recompute && !PlanGrab(ctx, in, st, s, false)) {
+    Log(ctx, LogLevel::kWarning, in->last_error);
+  }
+  s->sent = s->motion.Evaluate(in->t);
+  SendSlots(in->ch->character, *s->rig, s->sent, kGroupAll);
+  if (in->t < in->duration) return false;
+  s->fingers_shut = s->reached;
+  s->finger_t0 = -1;
+  return s->reached;
+}
+
+void StepHold(const Context& ctx, Interaction* in, ArmSolver* s,
+              const Sensed& st, bool force) {
+  const bool every = ctx.policy == RecomputePolicy::kEveryFrame;
+  if (force || every || s->force_solve ||
+      ChangeMeasure(s->snap, st) > kAnyChange_m) {
+    s->force_solve = false;
+    Vec3 p_WC, long_W, back_W;
+    GluedWorld(st, s->glue, &p_WC, &long_W, &back_W);
+    const ArmRig& a = s->rig->bones.rig;
+    const Vec3 p_WT = WristTarget(a, p_WC, long_W, back_W);
+    const ArmIkResult ik = SolveArm(ctx, *in, st, *s, p_WT, long_W, back_W);
+    if (ik.status == IkStatus::kOk) {
+      SlotRotations R = s->sent;
+      ArmLocalFromWorld(*s->rig, ik.pose, ik.wrist_twist_deg, st.R_W_parent,
+                        &R);
+      CopyGroups(*s->rig, R, kGroupArm | kGroupTwist | kGroupHand, &s->sent);
+      s->reached = ik.reached;
+      s->snap = st;
+      ++in->recomputes;
+    } else {
+      in->last_error = "arm IK refused its input while holding";
+      Log(ctx, LogLevel::kWarning, in->last_error);
+    }
+  }
+  // fingers open when the object is out of reach, close when back (SPEC §2)
+  if (s->reached != s->fingers_shut && !s->closed.empty()) {
+    s->finger_from = s->sent;
+    s->finger_to = s->reached ? s->closed : s->open;
+    s->finger_t0 = in->t;
+    s->fingers_shut = s->reached;
+  }
+  if (s->finger_t0 >= 0) {
+    const double u = MinimumJerk((in->t - s->finger_t0) / kFingerChange_s);
+    for (size_t i = 0; i < s->sent.size(); ++i) {
+      if (s->rig->slots[i].group != kGroupFingers) continue;
+      s->sent[i] = glm::slerp(s->finger_from[i], s->finger_to[i], u);
+    }
+    if (u >= 1) s->finger_t0 = -1;
+  }
+  SendSlots(in->ch->character, *s->rig, s->sent, kGroupAll);
+}
+
+}  // namespace objik::ik::internal

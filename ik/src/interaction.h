@@ -1,0 +1,140 @@
+// Internal state of the framework's interactions (SPEC §2, §7, §8).
+#ifndef OBJIK_IK_SRC_INTERACTION_H_
+#define OBJIK_IK_SRC_INTERACTION_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "objik/ik/arm_output.h"
+#include "objik/ik/framework.h"
+#include "objik/ik/grasp.h"
+#include "objik/ik/reach_motion.h"
+#include "objik/ik/skeleton.h"
+
+namespace objik::ik::internal {
+
+// A registered character: identified once (SPEC §3).
+struct CharacterEntry {
+  Character* character = nullptr;
+  Skeleton skeleton;
+  ArmOutputRig arms[2];  // by ArmIndex
+};
+
+// What the solver reads each frame.
+struct Sensed {
+  Vec3 p_WO{0.0};
+  Quat R_WO{1, 0, 0, 0};
+  Vec3 p_WS{0.0};          // shoulder
+  Quat R_WA{1, 0, 0, 0};   // arms bone (body rotation)
+  Quat R_W_parent{1, 0, 0, 0};  // upper arm's parent
+  BodyAxes axes;
+};
+
+// The contact frame glued to the object (object frame O).
+struct Glue {
+  Vec3 p_OC{0.0};
+  Vec3 long_O{1, 0, 0};
+  Vec3 back_O{0, 1, 0};
+};
+
+// One arm of an interaction.
+struct ArmSolver {
+  Arm arm = Arm::kRight;
+  int primitive = 0;
+  int direction = 0;
+  const ArmOutputRig* rig = nullptr;
+  GraspResult grasp;         // latest, world
+  Glue glue;                 // contact frame in the object frame
+  SlotRotations open, closed;  // finger slots of the grip pose
+  ReachMotion motion;
+  SlotRotations sent;        // last values sent (all slots)
+  bool reached = false;
+  Vec3 p_start_wrist{0.0};   // wrist when the GRAB began
+  Sensed snap;               // state of the last solve (change measure)
+  bool moved_in_pull = false;
+  bool force_solve = false;  // HOLD: solve on the next frame whatever moved
+  int counter = 0;           // frames since a small change (phase 2)
+  // finger change while holding (SPEC §2 out of reach)
+  bool fingers_shut = false;
+  SlotRotations finger_from, finger_to;
+  double finger_t0 = -1;
+  // CARRY_AS_IS: frozen slots and the object in the hand frame
+  SlotRotations frozen;
+  Quat R_HO{1, 0, 0, 0};
+  Vec3 p_HO{0.0};
+};
+
+// One interaction (1 or 2 arms under one id).
+struct Interaction {
+  int id = 0;
+  CharacterEntry* ch = nullptr;
+  Object* object = nullptr;
+  double duration = 0.6;
+  Action action = Action::kGrab;
+  bool both = false;
+  std::vector<ArmSolver> arms;
+  double t = 0;
+  bool alive = true;
+  bool grabbed = false;
+  bool places = false;  // set by the framework each frame
+  int recomputes = 0;
+  int bad_frames = 0;
+  std::string last_error;
+  // CARRY_STEADY: the object at the switch and the placement then
+  Quat R_WO_steady0{1, 0, 0, 0};
+  Quat R_carry0{1, 0, 0, 0};  // the hand's parent bone at the switch
+  Vec3 up0{0, 0, 1};
+  // CARRY with BOTH: the object relative to the body frame
+  Quat R_BO{1, 0, 0, 0};
+};
+
+// Shared context of one Update.
+struct Context {
+  RecomputePolicy policy = RecomputePolicy::kThesisRules;
+  IkMethod method = IkMethod::kAnalytic;
+  const LogSink* log = nullptr;
+};
+
+// Logs through the sink (if any).
+void Log(const Context& ctx, LogLevel level, const std::string& message);
+
+// Reads the state; false (with *why) for non-finite values.
+bool Sense(const Interaction& in, const ArmSolver& s, Sensed* out,
+           std::string* why);
+// Computes the grasp of the solver's primitive; false on failure.
+bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s);
+// Solves the arm for a wrist target with the grasp's hand axes.
+ArmIkResult SolveArm(const Context& ctx, const Interaction& in,
+                     const Sensed& st, const ArmSolver& s, const Vec3& p_WT,
+                     const Vec3& long_W, const Vec3& back_W);
+// Fills the grip's open / closed finger slots from s->grasp.
+void PlanFingers(ArmSolver* s);
+// Stores the grasp's contact frame in the object frame.
+void GlueGrasp(const Sensed& st, ArmSolver* s);
+// The glued contact frame in world: contact, long, back.
+void GluedWorld(const Sensed& st, const Glue& g, Vec3* p_WC, Vec3* long_W,
+                Vec3* back_W);
+
+// Plans (start = true) or re-plans the GRAB of one arm.
+bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
+              ArmSolver* s, bool start);
+// One frame of GRAB for one arm; true once its fingers are closed.
+bool StepGrab(const Context& ctx, Interaction* in, ArmSolver* s,
+              const Sensed& st);
+// One frame of HOLD for one arm (glued to the object).
+void StepHold(const Context& ctx, Interaction* in, ArmSolver* s,
+              const Sensed& st, bool force);
+// One frame of CARRY / CARRY_STEADY / CARRY_AS_IS / BOTH carry.
+void StepCarry(const Context& ctx, Interaction* in,
+               const std::vector<Sensed>& st);
+// Prepares the carry state when an interaction switches to `action`.
+void EnterAction(Interaction* in, Action action,
+                 const std::vector<Sensed>& st);
+
+// Change measure of SPEC §8 between two states [m].
+double ChangeMeasure(const Sensed& a, const Sensed& b);
+
+}  // namespace objik::ik::internal
+
+#endif  // OBJIK_IK_SRC_INTERACTION_H_
