@@ -1,0 +1,147 @@
+// Ballistic least-squares fit on the discrete integrator model (issue 6 §3).
+#include "objik/ik/trajectory.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "trajectory_internal.h"
+
+namespace objik::ik {
+namespace {
+
+// Relative time span below which a fit is degenerate [s].
+constexpr double kMinSpan = 1e-9;
+
+bool Finite(const Vec3& v) {
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// Checks the window and the options; kOk when a fit can be attempted.
+FitStatus ValidateWindow(const ObservationWindow& window,
+                         const FitOptions& options) {
+  const BallisticModel& m = options.model;
+  if (!(m.dt >= 0) || !Finite(m.g_W) || options.min_observations < 2) {
+    return FitStatus::kInvalidInput;
+  }
+  if (window.size() < options.min_observations) {
+    return FitStatus::kTooFewObservations;
+  }
+  for (int i = 0; i < window.size(); ++i) {
+    const Observation& o = window[i];
+    if (!std::isfinite(o.t) || !Finite(o.p_WO) || !(o.weight > 0)) {
+      return FitStatus::kInvalidInput;
+    }
+    if (i > 0 && o.t < window[i - 1].t) return FitStatus::kInvalidInput;
+  }
+  if (window.newest().t - window[0].t < kMinSpan) return FitStatus::kDegenerate;
+  return FitStatus::kOk;
+}
+
+// Fits p0, v0 at the anchor time t0: minimises Σ w (y − p0 − v0 τ)² with
+// y = x − ½ g τ (τ + dt), the known gravity part of the discrete model.
+void FitPosition(const ObservationWindow& window, const FitOptions& options,
+                 TrajectoryFit* fit) {
+  const BallisticModel& m = options.model;
+  const double t0 = window.newest().t;
+  Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
+  Eigen::Matrix<double, 2, 3> rhs = Eigen::Matrix<double, 2, 3>::Zero();
+  // accumulate the normal equations (the same 2x2 for all three axes)
+  for (int i = 0; i < window.size(); ++i) {
+    const Observation& o = window[i];
+    const double w = options.use_weights ? o.weight : 1.0;
+    const double tau = o.t - t0;
+    const Vec3 y = o.p_WO - 0.5 * tau * (tau + m.dt) * m.g_W;
+    const Eigen::Vector2d a(1.0, tau);
+    normal += w * a * a.transpose();
+    rhs += w * a * Eigen::RowVector3d(y.x, y.y, y.z);
+  }
+  // solve; the inverse is also the unit-noise covariance
+  const Eigen::Matrix2d cov = normal.inverse();
+  const Eigen::Matrix<double, 2, 3> x = cov * rhs;
+  fit->path.t0 = t0;
+  fit->path.p0_W = Vec3(x(0, 0), x(0, 1), x(0, 2));
+  fit->path.v0_W = Vec3(x(1, 0), x(1, 1), x(1, 2));
+  fit->path.model = m;
+  fit->cov_pp = cov(0, 0);
+  fit->cov_pv = cov(0, 1);
+  fit->cov_vv = cov(1, 1);
+  // residual
+  double sum_sq = 0;
+  for (int i = 0; i < window.size(); ++i) {
+    const Vec3 r = window[i].p_WO - fit->path.PositionAt(window[i].t);
+    sum_sq += glm::dot(r, r);
+  }
+  fit->rms_residual_m = std::sqrt(sum_sq / window.size());
+}
+
+}  // namespace
+
+ObservationWindow::ObservationWindow(int capacity)
+    : buffer_(static_cast<size_t>(std::max(capacity, 1))) {}
+
+void ObservationWindow::Push(const Observation& observation) {
+  const int cap = capacity();
+  if (size_ < cap) {
+    buffer_[(head_ + size_) % cap] = observation;
+    ++size_;
+  } else {
+    buffer_[head_] = observation;
+    head_ = (head_ + 1) % cap;
+  }
+}
+
+void ObservationWindow::Clear() {
+  head_ = 0;
+  size_ = 0;
+}
+
+const Observation& ObservationWindow::operator[](int i) const {
+  return buffer_[(head_ + i) % capacity()];
+}
+
+Vec3 BallisticPath::PositionAt(double t) const {
+  const double tau = t - t0;
+  return p0_W + tau * v0_W + 0.5 * tau * (tau + model.dt) * model.g_W;
+}
+
+Vec3 BallisticPath::VelocityAt(double t) const {
+  return v0_W + (t - t0) * model.g_W;
+}
+
+BallisticPath BallisticPath::AnchoredAt(double t) const {
+  BallisticPath moved = *this;
+  moved.t0 = t;
+  moved.p0_W = PositionAt(t);
+  moved.v0_W = VelocityAt(t);
+  return moved;
+}
+
+TrajectoryState TrajectoryFit::Predict(double t) const {
+  TrajectoryState s;
+  s.t = t;
+  s.p_WO = path.PositionAt(t);
+  s.v_WO = path.VelocityAt(t);
+  if (has_spin) spin.StateAt(t, &s.q_WO, &s.w_W);
+  return s;
+}
+
+double TrajectoryFit::PositionStdDev(double t, double sigma_m) const {
+  const double tau = t - path.t0;
+  const double var = cov_pp + 2.0 * tau * cov_pv + tau * tau * cov_vv;
+  return sigma_m * std::sqrt(std::max(var, 0.0));
+}
+
+TrajectoryFit Fit(const ObservationWindow& window, const FitOptions& options) {
+  TrajectoryFit fit;
+  fit.status = ValidateWindow(window, options);
+  if (fit.status != FitStatus::kOk) return fit;
+  fit.observations = window.size();
+  FitPosition(window, options, &fit);
+  if (options.fit_orientation) {
+    fit.has_spin = internal::FitSpin(window, options, &fit.spin);
+  }
+  return fit;
+}
+
+}  // namespace objik::ik

@@ -1,0 +1,162 @@
+// Constant angular velocity fit from quaternion observations (issue 6 §3).
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+
+#include "objik/ik/rotation.h"
+#include "trajectory_internal.h"
+
+namespace objik::ik::internal {
+namespace {
+
+// Gauss-Newton refinements after the first estimate.
+constexpr int kSpinIterations = 3;
+// Step of the rigid model when the ballistic model is continuous [s].
+constexpr double kContinuousSpinStep = 0.001;
+
+// Whether observation i takes part in the spin fit.
+bool UsesSpin(const ObservationWindow& window, const FitOptions& options,
+              int i) {
+  if (!window[i].has_orientation) return false;
+  return options.spin_window_s <= 0 ||
+         window[i].t >= window.newest().t - options.spin_window_s - 1e-9;
+}
+
+// First estimate: the unwrapped total rotation over the window's span,
+// the sum of the successive relative rotations, divided by the span.
+bool InitialRate(const ObservationWindow& window, const FitOptions& options,
+                 Vec3* w_W, int* last) {
+  Vec3 sum(0.0);
+  int first = -1;
+  int prev = -1;
+  for (int i = 0; i < window.size(); ++i) {
+    if (!UsesSpin(window, options, i)) continue;
+    if (prev >= 0) {
+      sum += RotationVector(window[i].q_WO * glm::conjugate(window[prev].q_WO));
+    } else {
+      first = i;
+    }
+    prev = i;
+  }
+  if (first < 0 || prev == first) return false;
+  const double span = window[prev].t - window[first].t;
+  if (!(span > 0)) return false;
+  *w_W = sum / span;
+  *last = prev;
+  return true;
+}
+
+// Weighted mean time of the observations in the spin fit [s].
+double MeanTime(const ObservationWindow& window, const FitOptions& options) {
+  double sum_w = 0, sum_wt = 0;
+  for (int i = 0; i < window.size(); ++i) {
+    if (!UsesSpin(window, options, i)) continue;
+    const double w = options.use_weights ? window[i].weight : 1.0;
+    sum_w += w;
+    sum_wt += w * window[i].t;
+  }
+  return sum_wt / sum_w;
+}
+
+// One Gauss-Newton step: residual rotations r_i of the observations against
+// the current path, r_i ≈ θ + δw τ_i, solved by 2x2 least squares.
+void RefineSpin(const ObservationWindow& window, const FitOptions& options,
+                SpinPath* spin) {
+  Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
+  Eigen::Matrix<double, 2, 3> rhs = Eigen::Matrix<double, 2, 3>::Zero();
+  for (int i = 0; i < window.size(); ++i) {
+    const Observation& o = window[i];
+    if (!UsesSpin(window, options, i)) continue;
+    const double w = options.use_weights ? o.weight : 1.0;
+    const double tau = o.t - spin->t0;
+    const Vec3 r =
+        RotationVector(o.q_WO * glm::conjugate(spin->RotationAt(o.t)));
+    const Eigen::Vector2d a(1.0, tau);
+    normal += w * a * a.transpose();
+    rhs += w * a * Eigen::RowVector3d(r.x, r.y, r.z);
+  }
+  const Eigen::Matrix<double, 2, 3> x = normal.inverse() * rhs;
+  spin->q0_WO = glm::normalize(ExpRotation(Vec3(x(0, 0), x(0, 1), x(0, 2))) *
+                               spin->q0_WO);
+  spin->w_W += Vec3(x(1, 0), x(1, 1), x(1, 2));
+}
+
+}  // namespace
+
+Quat ExpRotation(const Vec3& r) {
+  const double angle = glm::length(r);
+  if (angle < 1e-12) {
+    return glm::normalize(Quat(1.0, 0.5 * r.x, 0.5 * r.y, 0.5 * r.z));
+  }
+  const double s = std::sin(0.5 * angle) / angle;
+  return Quat(std::cos(0.5 * angle), s * r.x, s * r.y, s * r.z);
+}
+
+bool FitSpin(const ObservationWindow& window, const FitOptions& options,
+             SpinPath* spin) {
+  Vec3 w_W(0.0);
+  int last = -1;
+  if (!InitialRate(window, options, &w_W, &last)) return false;
+  // anchor at the newest observation's time, as the position fit; the fit
+  // itself is constant-ω (the window lies before t0)
+  spin->t0 = window.newest().t;
+  spin->w_W = w_W;
+  spin->inertia = RigidInertia{};
+  spin->q0_WO =
+      ExpRotation((spin->t0 - window[last].t) * w_W) * window[last].q_WO;
+  for (int k = 0; k < kSpinIterations; ++k) RefineSpin(window, options, spin);
+  // a constant-ω fit is the velocity state of the window's mean time + ½ dt
+  // (each interval's rotation is made by the states at its steps' ends): the
+  // rigid model starts there, so ω changing along the window is a
+  // second-order error (none for two observations one step apart)
+  const double dt = options.model.dt > 0 ? options.model.dt : 0.0;
+  if (options.inertia.valid()) {
+    const double t_rate =
+        std::min(spin->t0, MeanTime(window, options) + 0.5 * dt);
+    spin->q0_WO = spin->RotationAt(t_rate);
+    spin->t0 = t_rate;
+  }
+  spin->inertia = options.inertia;
+  spin->dt = options.model.dt > 0 ? options.model.dt : kContinuousSpinStep;
+  return true;
+}
+
+}  // namespace objik::ik::internal
+
+namespace objik::ik {
+
+bool RigidInertia::valid() const {
+  return principal.x > 0 && principal.y > 0 && principal.z > 0;
+}
+
+void SpinPath::StateAt(double t, Quat* q_WO, Vec3* w_W_at_t) const {
+  const double tau = t - t0;
+  if (!inertia.valid() || tau <= 0 || !(dt > 0)) {
+    *q_WO = internal::ExpRotation(tau * w_W) * q0_WO;
+    *w_W_at_t = w_W;
+    return;
+  }
+  // torque-free rotation in the principal frame I, as MuJoCo's Euler step:
+  // ω += dt I⁻¹ (−ω × Iω), then q ← q ⊗ exp(½ ω dt)
+  const Vec3& inertia_I = inertia.principal;
+  Quat q_WI = q0_WO * inertia.q_OI;
+  Vec3 w_I = glm::conjugate(q_WI) * w_W;
+  const int steps = static_cast<int>(std::floor(tau / dt + 1e-9));
+  for (int k = 0; k < steps; ++k) {
+    w_I -= dt * glm::cross(w_I, inertia_I * w_I) / inertia_I;
+    q_WI = glm::normalize(q_WI * internal::ExpRotation(dt * w_I));
+  }
+  // the remainder of a step at the current ω
+  q_WI = q_WI * internal::ExpRotation((tau - steps * dt) * w_I);
+  *q_WO = q_WI * glm::conjugate(inertia.q_OI);
+  *w_W_at_t = q_WI * w_I;
+}
+
+Quat SpinPath::RotationAt(double t) const {
+  Quat q;
+  Vec3 w;
+  StateAt(t, &q, &w);
+  return q;
+}
+
+}  // namespace objik::ik
