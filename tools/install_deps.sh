@@ -12,6 +12,7 @@ PACKAGES=(
   libglfw3-dev libegl-dev libosmesa6-dev libpng-dev  # viewer, offscreen
   libgl1-mesa-dri libegl-mesa0      # software OpenGL for headless rendering
   ffmpeg                            # --record
+  gnuplot-nox                       # PNG plots of `objik run` (REPORT.md)
   libgtest-dev libgmock-dev libbenchmark-dev         # tests, objik_bench
 )
 

@@ -62,19 +62,4 @@ int RunList(std::ostream& out) {
   return kExitOk;
 }
 
-int RunExperiment(const RunArgs& args, std::ostream& out, std::ostream& err) {
-  sim::Scene scene = sim::Scene::FromFile(args.scene);
-  if (args.experiment == "all") {
-    out << "objik run all: 0 of 5 experiments are implemented yet (reach, "
-           "jitter, track, catch and demo arrive with issue 5); nothing was "
-           "run and nothing written to '"
-        << args.out << "'\n";
-    return kExitOk;
-  }
-  err << "objik run " << args.experiment
-      << ": not implemented yet (issue 5); scene '" << scene.path()
-      << "' loads\n";
-  return kExitRuntimeError;
-}
-
 }  // namespace objik::exp
