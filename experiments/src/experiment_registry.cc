@@ -4,6 +4,7 @@
 
 #include "objik/exp/experiment.h"
 #include "objik/exp/metrics.h"
+#include "objik/exp/scenario.h"
 #include "objik/sim/errors.h"
 
 namespace objik::exp {
@@ -17,6 +18,7 @@ namespace objik::exp {
 const ExperimentRegistry& ExperimentRegistry::BuiltIn() {
   static const ExperimentRegistry* const registry = [] {
     auto* built_in = new ExperimentRegistry;
+    built_in->Add(MakeDemoExperiment());
     return built_in;
   }();
   return *registry;

@@ -1,4 +1,4 @@
-// `objik list`, and `objik run` until the experiments land (issue 5).
+// `objik list`: scenes, clips, experiments and demo scenarios.
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -6,6 +6,8 @@
 #include <vector>
 
 #include "commands.h"
+#include "objik/exp/experiment.h"
+#include "objik/exp/scenario.h"
 #include "objik/exp/cli.h"
 #include "objik/sim/scene.h"
 #include "objik/sim/world.h"
@@ -54,11 +56,16 @@ int RunList(std::ostream& out) {
        FilesIn(SourceDir() / "scenes" / "clips", ".clip")) {
     out << "  " << fs::path(name).stem().string() << "\n";
   }
-  out << "experiments:\n"
-         "  reach, jitter, track, catch, demo, all"
-         "  (not implemented yet: they arrive with issue 5)\n"
-         "demo scenarios:\n"
-         "  none yet (issue 4 brings the interactions they use)\n";
+  out << "experiments (objik run NAME; all = the suite in this order):\n";
+  const ExperimentRegistry& registry = ExperimentRegistry::BuiltIn();
+  for (const std::string& name : SuiteOrder()) {
+    out << "  " << name
+        << (registry.Find(name) ? "" : "  (not implemented yet)") << "\n";
+  }
+  out << "demo scenarios (objik run demo):\n";
+  for (const Scenario& scenario : DemoScenarios()) {
+    out << "  " << scenario.name << ": " << scenario.what << "\n";
+  }
   return kExitOk;
 }
 

@@ -1,10 +1,14 @@
 // `objik view`: the viewer on a world (window or headless).
+#include <GLFW/glfw3.h>
+
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
 #include "commands.h"
 #include "grasp_decorations.h"
 #include "objik/exp/cli.h"
+#include "objik/exp/scenario.h"
 #include "objik/sim/errors.h"
 #include "objik/sim/render/viewer.h"
 #include "objik/sim/world.h"
@@ -12,8 +16,95 @@
 namespace objik::exp {
 namespace {
 
+// The interaction keys of the viewer (F1 lists them; scenes/demo/README.md).
+constexpr const char* kKeyHelp = "G\nShift+G\nB\nH\nC\nS\nA\nN\nR\nT";
+constexpr const char* kKeyActions =
+    "grab the selected object (right arm)\ngrab with the left arm\n"
+    "grab with both arms\nhold\ncarry (plays the carry clip)\n"
+    "carry steady (upright)\ncarry as is\n"
+    "re-grip on the next primitive\nrelease\nplay the throw clip";
+
+// The script command a key stands for, on `object`; false if none.
+bool KeyCommand(int key, int mods, const std::string& object,
+                ScriptCommand* c) {
+  c->target = object;
+  c->kind = CommandKind::kAction;
+  switch (key) {
+    case GLFW_KEY_G:
+      c->verb = "grab";
+      if (mods & GLFW_MOD_SHIFT) c->arm = ik::Arm::kLeft;
+      return true;
+    case GLFW_KEY_B:
+      c->verb = "grab";
+      c->arm = ik::Arm::kBoth;
+      return true;
+    case GLFW_KEY_H:
+      c->verb = "hold";
+      c->action = ik::Action::kHold;
+      return true;
+    case GLFW_KEY_C:
+      c->verb = "carry";
+      c->action = ik::Action::kCarry;
+      return true;
+    case GLFW_KEY_S:
+      c->verb = "carry_steady";
+      c->action = ik::Action::kCarrySteady;
+      return true;
+    case GLFW_KEY_A:
+      c->verb = "carry_as_is";
+      c->action = ik::Action::kCarryAsIs;
+      return true;
+    case GLFW_KEY_R:
+      c->verb = "release";
+      c->kind = CommandKind::kRelease;
+      return true;
+    default:
+      return false;
+  }
+}
+
+// Applies a key on the selected body through the runner; true if handled.
+bool HandleKey(ScenarioRunner* runner, int* primitive, int key, int mods,
+               int body, std::ostream& err) {
+  ScriptCommand c;
+  if (key == GLFW_KEY_T) {
+    c.kind = CommandKind::kPlay;
+    c.verb = "play";
+    c.target = "throw";
+  } else {
+    const sim::MujocoObject* object = runner->world().ObjectOfBody(body);
+    if (!object) return false;
+    if (key == GLFW_KEY_N) {
+      // re-grip: end the interaction and grab the next primitive
+      const int count = static_cast<int>(object->Primitives().size());
+      *primitive = (*primitive + 1) % count;
+      ScriptCommand release;
+      release.kind = CommandKind::kRelease;
+      release.verb = "release";
+      release.target = object->Name();
+      runner->Apply(release);
+      c.verb = "grab";
+      c.target = object->Name();
+      c.primitive = *primitive;
+    } else if (!KeyCommand(key, mods, object->Name(), &c)) {
+      return false;
+    }
+    if (c.action == ik::Action::kCarry && runner->world().FindClip("carry")) {
+      ScriptCommand play;
+      play.kind = CommandKind::kPlay;
+      play.target = "carry";
+      play.fade = 0.5;
+      runner->Apply(play);
+    }
+  }
+  if (!runner->Apply(c))
+    err << "objik view: " << c.verb << ": " << runner->last_note() << "\n";
+  return true;
+}
+
 // Text for the selected body: which object it is and what physics does.
-std::string ObjectState(const sim::World& world, int body) {
+std::string ObjectState(const ScenarioRunner& runner, int body) {
+  const sim::World& world = runner.world();
   const sim::MujocoObject* object = world.ObjectOfBody(body);
   if (!object) return "";
   std::ostringstream text;
@@ -26,7 +117,7 @@ std::string ObjectState(const sim::World& world, int body) {
   } else {
     text << "free (physics on)";
   }
-  text << "; interaction: none (issue 4)";
+  text << "; interaction: " << runner.InteractionText(*object);
   return text.str();
 }
 
@@ -42,16 +133,17 @@ void PlayClip(sim::World* world, const std::string& clip) {
 }  // namespace
 
 int RunView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
-  if (!args.script.empty()) {
-    err << "objik view: --script needs the interaction framework, which is "
-           "not implemented yet (issue 4)\n";
-    return kExitRuntimeError;
-  }
   sim::WorldOptions options;
   options.character = args.character;
   options.mode = args.mode == "dynamic" ? sim::DriveMode::kDynamic
                                         : sim::DriveMode::kKinematic;
+  options.clip_dir = ClipDirFor(args.scene);
   std::unique_ptr<sim::World> world = sim::World::Load(args.scene, options);
+  // the script (or none: the keys start interactions)
+  Script script;
+  if (!args.script.empty()) script = ReadScriptFile(args.script);
+  ScenarioRunner runner(world.get(), std::move(script));
+  int primitive = 0;
   for (const std::string& skipped : world->skipped_clips()) {
     err << "objik view: skipped " << skipped << "\n";
   }
@@ -59,22 +151,37 @@ int RunView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
     err << "objik view: no clip '" << args.clip << "' fits scene '"
         << args.scene << "'; playing none\n";
   }
-  PlayClip(world.get(), args.clip);
+  // a script plays as `objik run demo` does: without the idle default
+  const std::string clip =
+      !args.script.empty() && args.clip == "idle" ? "" : args.clip;
+  PlayClip(world.get(), clip);
 
   sim::ViewerOptions viewer;
   viewer.headless = args.headless;
   viewer.frames = args.frames;
+  if (args.headless && args.frames == 0 && !args.script.empty()) {
+    // the whole script
+    viewer.frames =
+        static_cast<int>(std::ceil(runner.script().end_s * sim::kViewerFps));
+  }
   viewer.width = args.width;
   viewer.height = args.height;
   viewer.screenshot = args.screenshot;
   viewer.record = args.record;
   sim::ViewerHooks hooks;
-  hooks.step = [&world] { world->stepper().Step(); };
-  hooks.reset = [&world, &args] {
-    world->Reset();
-    PlayClip(world.get(), args.clip);
+  hooks.step = [&runner] { runner.Step(); };
+  hooks.reset = [&runner, &world, clip] {
+    runner.Restart();
+    PlayClip(world.get(), clip);
   };
-  hooks.object_state = [&world](int body) { return ObjectState(*world, body); };
+  hooks.object_state = [&runner](int body) {
+    return ObjectState(runner, body);
+  };
+  hooks.key = [&runner, &primitive, &err](int key, int mods, int body) {
+    return HandleKey(&runner, &primitive, key, mods, body, err);
+  };
+  hooks.help_keys = kKeyHelp;
+  hooks.help_actions = kKeyActions;
   const std::vector<ik::Skeleton> skeletons = IdentifyAll(*world);
   for (size_t i = 0; i < skeletons.size(); ++i) {
     if (!skeletons[i].ok) {

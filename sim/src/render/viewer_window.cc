@@ -55,7 +55,7 @@ class WindowViewer {
   static WindowViewer* From(GLFWwindow* window) {
     return static_cast<WindowViewer*>(glfwGetWindowUserPointer(window));
   }
-  void OnKey(int key, int action);
+  void OnKey(int key, int action, int mods);
   void OnButton(int button, int action, int mods);
   void OnMove(double x, double y);
   void Select(const Click& click);
@@ -137,9 +137,10 @@ void WindowViewer::Open() {
                       e.what());
   }
   glfwSetWindowUserPointer(window_, this);
-  glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
-    From(w)->OnKey(key, action);
-  });
+  glfwSetKeyCallback(window_,
+                     [](GLFWwindow* w, int key, int, int action, int mods) {
+                       From(w)->OnKey(key, action, mods);
+                     });
   glfwSetMouseButtonCallback(
       window_, [](GLFWwindow* w, int button, int action, int mods) {
         From(w)->OnButton(button, action, mods);
@@ -164,8 +165,9 @@ WindowViewer::~WindowViewer() {
   if (window_) glfwDestroyWindow(window_);
 }
 
-void WindowViewer::OnKey(int key, int action) {
+void WindowViewer::OnKey(int key, int action, int mods) {
   if (action == GLFW_RELEASE) return;
+  if (hooks_.key && hooks_.key(key, mods, pert_.select)) return;
   switch (key) {
     case GLFW_KEY_ESCAPE:
       glfwSetWindowShouldClose(window_, GLFW_TRUE);
@@ -317,6 +319,11 @@ void WindowViewer::RenderFrame(bool capture) {
                                 ? hooks_.object_state(pert_.select)
                                 : "";
     DrawOverlay(overlay_, viewport, &con_);
+    if (overlay_.help && !hooks_.help_keys.empty()) {
+      mjr_overlay(mjFONT_NORMAL, mjGRID_BOTTOMLEFT, viewport,
+                  hooks_.help_keys.c_str(), hooks_.help_actions.c_str(),
+                  &con_);
+    }
   }
   if (capture && width > 1 && height > 1) {
     // even size: yuv420p video needs it

@@ -43,6 +43,14 @@ struct ViewerHooks {
   // Resets the simulation (Backspace); default: Scene::Reset (mj_resetData +
   // mj_forward).
   std::function<void()> reset;
+  // Interactive: a key press (GLFW key code and modifier bits) with the
+  // selected body (0 = none); returns true when it handled the key (then
+  // the viewer's own binding, if any, is skipped).
+  std::function<bool(int glfw_key, int mods, int selected_body)> key;
+  // Lines added to the F1 help (drawn bottom left): keys and what they do,
+  // one per line, in two texts of the same line count.
+  std::string help_keys;
+  std::string help_actions;
 };
 
 // Runs the viewer on `scene` until the window closes, Esc is pressed or

@@ -1,0 +1,87 @@
+// Measurements the demo scenarios check (scenario_list.cc): palm against
+// contact point, fingers closed, self-contact, tilt, fingertips, landings.
+#ifndef OBJIK_EXP_SRC_SCENARIO_CHECKS_H_
+#define OBJIK_EXP_SRC_SCENARIO_CHECKS_H_
+
+#include <string>
+
+#include "objik/exp/scenario.h"
+#include "objik/ik/grasp.h"
+
+namespace objik::exp {
+
+// Palm point of one arm of character `character` now (SPEC §4).
+ik::Vec3 PalmOf(const ScenarioRunner& r, int character, ik::Arm arm);
+
+// Hand axes of one arm now, world: long (wrist → fingers), back, thumb.
+struct HandAxes {
+  ik::Vec3 long_W{1, 0, 0};
+  ik::Vec3 back_W{0, 1, 0};
+  ik::Vec3 thumb_W{0, 0, 1};
+};
+HandAxes HandAxesOf(const ScenarioRunner& r, int character, ik::Arm arm);
+
+// The grasp SPEC §4 gives one arm on an object's primitive in the current
+// pose (what the framework glues when the fingers close).
+ik::GraspResult GraspNow(const ScenarioRunner& r, int character,
+                         const sim::MujocoObject& object, ik::Arm arm,
+                         int primitive, int direction);
+
+// Contacts between an arm (upper arm to fingertips) of the character and
+// any other of its bodies outside that arm (trunk, legs, head, other arm).
+int SelfContacts(const ScenarioRunner& r, int character);
+
+// Angle between the object's current z axis and `z0_W` [deg].
+double TiltDeg(const sim::MujocoObject& object, const ik::Vec3& z0_W);
+
+// Distance from a site to a point [m]; NaN when the site does not exist.
+double SiteDistance(const ScenarioRunner& r, const std::string& site,
+                    const ik::Vec3& p_W);
+
+// Follows one arm of an interaction: when its fingers close, compares the
+// palm with a fresh SPEC §4 contact point and remembers the palm in the
+// object frame; afterwards, while the interaction runs, measures how far
+// the palm drifts from that glued point. Also the worst self-contact.
+class GripProbe {
+ public:
+  GripProbe(std::string interaction, std::string object, ik::Arm arm,
+            int primitive = 0, int direction = 0, int character = 0);
+  // Call after every step.
+  void Sample(const ScenarioRunner& r);
+  // Writes PREFIXgrabbed, PREFIXgrab_s, PREFIXpalm_err_mm,
+  // PREFIXdrift_mm_max (and self_contacts once per scenario via
+  // ReportSelfContacts) and requires grabbed, palm error <= palm_tol_mm and
+  // drift <= drift_tol_mm.
+  void Report(ScenarioResult* result, const std::string& prefix,
+              double palm_tol_mm, double drift_tol_mm) const;
+
+  bool grabbed() const { return grabbed_; }
+  double grab_s() const { return grab_s_; }
+  double palm_err_mm() const { return palm_err_mm_; }
+  double drift_mm_max() const { return drift_mm_max_; }
+  int self_contacts_max() const { return self_contacts_max_; }
+
+ private:
+  std::string interaction_, object_;
+  ik::Arm arm_;
+  int primitive_, direction_, character_;
+  bool grabbed_ = false;
+  bool ended_ = false;
+  int id_ = -1;
+  double grab_s_ = -1;
+  double palm_err_mm_ = -1;
+  double drift_mm_max_ = 0;
+  int self_contacts_max_ = 0;
+  ik::Vec3 p_OH_{0.0};  // the palm in the object frame at the grab
+};
+
+// The throw scenario's check (scenario_throw.cc).
+void CheckThrow(ScenarioRunner* r, ScenarioResult* result);
+
+// Standard tolerances of the checks.
+inline constexpr double kPalmTolMm = 10;  // palm vs contact at the grab
+inline constexpr double kDriftTolMm = 5;  // palm vs glued point afterwards
+
+}  // namespace objik::exp
+
+#endif  // OBJIK_EXP_SRC_SCENARIO_CHECKS_H_

@@ -1,0 +1,50 @@
+<!--
+  Demo scenario "button_press" (issue 4 §4): button primitive (SPEC §4 rule
+  5): the right index fingertip goes onto the red button of a fixed panel
+  standing on the table and stays there (HOLD), then lets go.
+  Script: button_press.script. Character: the fixed humanoid at the origin,
+  facing +x (humanoid_common.xml / humanoid_body.xml, 85 hinges, 85 motors).
+  Panel (objects/panel.xml, fixed) at (0.40, -0.35) on the table top (0.90
+  m); the button centre 1.20 m high, facing the character (-x).
+  DOF: 85; actuators: 85.
+-->
+<mujoco model="objik_demo_button_press">
+  <compiler angle="degree" autolimits="true"/>
+  <option timestep="0.002"/>
+  <include file="../humanoid_common.xml"/>
+
+  <custom>
+    <numeric name="objik_table_height" data="0.90"/>
+  </custom>
+
+  <statistic center="0.3 -0.1 1.0" extent="1.4"/>
+
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" width="512" height="512" rgb1="0.32 0.36 0.40" rgb2="0.26 0.29 0.33"/>
+    <material name="grid" texture="grid" texrepeat="8 8" reflectance="0.05"/>
+    <material name="wood" rgba="0.55 0.38 0.22 1"/>
+  </asset>
+
+  <worldbody>
+    <light name="key" pos="1.5 -1.0 3.0" dir="-0.5 0.3 -1" directional="true" diffuse="0.7 0.7 0.7"/>
+    <geom name="floor" type="plane" size="5 5 0.1" material="grid"/>
+    <camera name="overview" pos="1.9 -1.6 1.9" xyaxes="0.645 0.764 0 -0.34 0.287 0.895"/>
+
+    <body name="pelvis" pos="0 0 0.96" childclass="humanoid">
+      <include file="../humanoid_body.xml"/>
+    </body>
+
+    <!-- the table (static): top 0.90 m, near edge x = 0.25 -->
+    <body name="table" pos="0.55 0 0">
+      <geom name="table_top" type="box" pos="0 0 0.88" size="0.30 0.60 0.02" material="wood" friction="0.5 0.005 0.0001"/>
+      <geom name="table_leg_fr" type="box" pos="-0.26 -0.56 0.43" size="0.025 0.025 0.43" material="wood"/>
+      <geom name="table_leg_fl" type="box" pos="-0.26 0.56 0.43" size="0.025 0.025 0.43" material="wood"/>
+      <geom name="table_leg_br" type="box" pos="0.26 -0.56 0.43" size="0.025 0.025 0.43" material="wood"/>
+      <geom name="table_leg_bl" type="box" pos="0.26 0.56 0.43" size="0.025 0.025 0.43" material="wood"/>
+    </body>
+
+    <body name="panel" pos="0.40 -0.35 0.90">
+      <include file="../objects/panel.xml"/>
+    </body>
+  </worldbody>
+</mujoco>
