@@ -83,10 +83,18 @@ TEST(Cli, CommandsOfLaterIssuesSaySoAndFail) {
   EXPECT_EQ(script.code, kExitRuntimeError);
 }
 
-TEST(Cli, RunAllSaysNothingIsImplementedYet) {
-  Result r = Objik({"run", "all"});
-  EXPECT_EQ(r.code, kExitOk);
-  EXPECT_NE(r.out.find("0 of 5 experiments"), std::string::npos) << r.out;
+TEST(Cli, RunAllRunsTheRegisteredSuiteAndNamesWhatIsMissing) {
+  const fs::path out = fs::temp_directory_path() / "objik_cli_test" / "all";
+  fs::remove_all(out);
+  Result r = Objik({"run", "all", "--out", out.string()});
+  EXPECT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_TRUE(fs::exists(out / "demo.summary.json"));
+  EXPECT_TRUE(fs::exists(out / "REPORT.md"));
+  // experiments that are not registered yet are named, not silently dropped
+  const std::string all = r.out + r.err;
+  if (all.find("not implemented yet") == std::string::npos) {
+    EXPECT_TRUE(fs::exists(out / "reach.summary.json")) << all;
+  }
 }
 
 TEST(Cli, ListShowsScenesAndClips) {
