@@ -117,7 +117,8 @@ void ArmLocalFromWorld(const ArmOutputRig& rig, const ArmPose& pose,
   }
   // the hand carries the rest, so its world rotation is R_WH exactly
   const Quat R_W_hand_parent = series ? R_W_prev : pose.R_WF;
-  R[rig.hand_slot] = glm::normalize(glm::conjugate(R_W_hand_parent) * pose.R_WH);
+  R[rig.hand_slot] =
+      glm::normalize(glm::conjugate(R_W_hand_parent) * pose.R_WH);
 }
 
 void FingerLocalFromGrip(const ArmOutputRig& rig,
@@ -159,6 +160,25 @@ void SendSlots(Character* c, const ArmOutputRig& rig,
 
 Vec3 PalmPoint(const ArmOutputRig& rig, const Vec3& p_WW, const Quat& R_WH) {
   return p_WW + R_WH * rig.hand.p_H_palm;
+}
+
+void ForwardSlots(const ArmOutputRig& rig, const Vec3& p_WS,
+                  const Quat& R_W_parent, const SlotRotations& R, Vec3* p_WW,
+                  Quat* R_WH) {
+  const Quat R_WU = glm::normalize(R_W_parent * R[0]);
+  const Quat R_WF = glm::normalize(R_WU * R[1]);
+  const Vec3 p_WE = p_WS + R_WU * rig.slots[1].p_P_rest;
+  // the hand hangs on the last series twist bone, else on the forearm
+  Vec3 p = p_WE;
+  Quat R_WP = R_WF;
+  if (rig.bones.twist_in_series) {
+    for (int i = 0; i < rig.twist_count; ++i) {
+      p += R_WP * rig.slots[2 + i].p_P_rest;
+      R_WP = glm::normalize(R_WP * R[2 + i]);
+    }
+  }
+  *p_WW = p + R_WP * rig.slots[rig.hand_slot].p_P_rest;
+  *R_WH = glm::normalize(R_WP * R[rig.hand_slot]);
 }
 
 }  // namespace objik::ik

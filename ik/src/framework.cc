@@ -34,6 +34,18 @@ const char* ActionName(Action action) {
   return "unknown";
 }
 
+const char* LogLevelName(LogLevel level) {
+  switch (level) {
+    case LogLevel::kInfo:
+      return "info";
+    case LogLevel::kWarning:
+      return "warning";
+    case LogLevel::kError:
+      return "error";
+  }
+  return "unknown";
+}
+
 namespace {
 
 bool IsCarry(Action a) {
@@ -46,7 +58,7 @@ bool IsCarry(Action a) {
 struct Framework::Impl {
   std::map<const Character*, std::unique_ptr<CharacterEntry>> characters;
   std::vector<std::unique_ptr<Interaction>> interactions;  // by id
-  std::vector<std::string> refusals;  // by -id - 1
+  std::vector<std::string> refusals;                       // by -id - 1
   std::set<Object*> carried;
   internal::Context ctx;
   LogSink sink;
@@ -228,7 +240,8 @@ int Framework::NewInteraction(Character* character, Object* object,
     s.primitive = primitive_index;
     s.direction = direction;
     if (a == Arm::kLeft && in->both) {
-      const bool own = left_primitive_index >= 0 && left_primitive_index < count;
+      const bool own =
+          left_primitive_index >= 0 && left_primitive_index < count;
       s.primitive = own ? left_primitive_index : primitive_index;
       s.direction = own ? direction : -direction;
     }
@@ -366,6 +379,9 @@ InteractionInfo Framework::Info(int id) const {
   info.recomputes = in.recomputes;
   info.elapsed_s = in.t;
   info.last_error = in.last_error;
+  for (const ArmSolver& s : in.arms) {
+    info.contacts.push_back(internal::ContactNow(in, s));
+  }
   return info;
 }
 

@@ -47,9 +47,14 @@ void CylinderGrasp(const GraspJob& job, const GraspFrame& frame,
   const Vec3 back = BackFromLongThumb(job.arm, hand_long, thumb);
   out->p_WC = centre + radius * back;
 
-  // tilt the long axis 15° about the back axis, toward the thumb
-  out->hand_long_W = Turn(hand_long, thumb, kCylinderTiltDeg);
-  out->hand_thumb_W = Turn(thumb, -hand_long, kCylinderTiltDeg);
+  // tilt the long axis 15° about the back axis, toward the little finger:
+  // in a power grip the cylinder lies obliquely across the palm, from the
+  // index knuckle to the hypothenar near the wrist, so with the cylinder
+  // upright the fingers point slightly down (thesis §5.3 gives the angle,
+  // not the side; this side keeps the wrist near its functional ulnar
+  // position instead of pushing it into radial deviation)
+  out->hand_long_W = Turn(hand_long, -thumb, kCylinderTiltDeg);
+  out->hand_thumb_W = Turn(thumb, hand_long, kCylinderTiltDeg);
   out->hand_back_W = back;
   out->pose = GripPoseType::kCylinder;
   out->size_m = 2 * radius;

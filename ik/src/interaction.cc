@@ -1,6 +1,7 @@
 // Interactions: grasp, arm solve, GRAB and HOLD (SPEC §2, §7, §8).
 #include "interaction.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -51,17 +52,66 @@ void CopyGroups(const ArmOutputRig& rig, const SlotRotations& from,
   }
 }
 
-// How far the elbow and the wrist travel between two arm poses, estimated
-// from the bone rotations (arc lengths) [m]: splits the reach's progress.
-double PoseDistance(const ArmRig& a, const ArmPose& p, const ArmPose& q) {
-  return a.upper_len * RotationAngle(p.R_WU, q.R_WU) +
-         (a.upper_len + a.fore_len) * RotationAngle(p.R_WF, q.R_WF);
+// Angle between two unit vectors [rad].
+double RotationAngleBetween(const Vec3& a, const Vec3& b) {
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+// Iterations of SolveForPalm's fixed point on the wrist target.
+constexpr int kPalmTargetIterations = 4;
+
+// The arm solution that puts the palm at p_palm with the hand turned by
+// R_FH relative to the forearm (the rough hand of the reach's early
+// phases): the wrist target follows the forearm found. `fallback` is used
+// when the IK refuses.
+ArmIkResult SolveForPalm(const Context& ctx, const Interaction& in,
+                         const Sensed& st, const ArmSolver& s,
+                         const Vec3& p_palm, const Quat& R_FH,
+                         const ArmIkResult& fallback) {
+  const GraspResult& g = s.grasp;
+  const Vec3& p_H_palm = s.rig->hand.p_H_palm;
+  ArmIkResult ik = fallback;
+  for (int i = 0; i < kPalmTargetIterations; ++i) {
+    const Vec3 p_WT = p_palm - ik.pose.R_WF * R_FH * p_H_palm;
+    const ArmIkResult next =
+        SolveArm(ctx, in, st, s, p_WT, g.hand_long_W, g.hand_back_W);
+    if (next.status != IkStatus::kOk) return fallback;
+    ik = next;
+  }
+  return ik;
 }
 
 }  // namespace
 
 void Log(const Context& ctx, LogLevel level, const std::string& message) {
-  if (ctx.log != nullptr && *ctx.log) (*ctx.log)(level, message);
+  if (ctx.log == nullptr || !*ctx.log) return;
+  (*ctx.log)(level, std::string("[") + LogLevelName(level) + "] " + message);
+}
+
+ContactInfo ContactNow(const Interaction& in, const ArmSolver& s) {
+  ContactInfo info;
+  info.arm = s.arm;
+  const Character& c = *in.ch->character;
+  info.p_WW = c.BonePosition(s.rig->bones.hand);
+  info.R_WH = glm::normalize(c.BoneRotation(s.rig->bones.hand));
+  info.p_W_palm = s.rig->hand.fingers.finger_count == 0
+                      ? info.p_WW
+                      : PalmPoint(*s.rig, info.p_WW, info.R_WH);
+  if (s.grasp.status != IkStatus::kOk) return info;
+  Sensed st;
+  st.p_WO = in.object->Position();
+  st.R_WO = glm::normalize(in.object->Rotation());
+  GluedWorld(st, s.glue, &info.p_WC, &info.hand_long_W, &info.hand_back_W);
+  info.p_WT = WristTarget(s.rig->bones.rig, info.p_WC, info.hand_long_W,
+                          info.hand_back_W);
+  info.palm_error_m = glm::length(info.p_W_palm - info.p_WC);
+  const ArmRig& a = s.rig->bones.rig;
+  info.axis_error_deg =
+      std::max(
+          RotationAngleBetween(info.R_WH * a.hand_long_H, info.hand_long_W),
+          RotationAngleBetween(info.R_WH * a.hand_back_H, info.hand_back_W)) *
+      180 / M_PI;
+  return info;
 }
 
 bool Sense(const Interaction& in, const ArmSolver& s, Sensed* out,
@@ -156,6 +206,44 @@ double ChangeMeasure(const Sensed& a, const Sensed& b) {
              (RotationAngle(a.R_WO, b.R_WO) + RotationAngle(a.R_WA, b.R_WA));
 }
 
+namespace {
+
+// The key poses of a GRAB toward the final solution `fin` (SPEC §7).
+ReachKeys GrabKeys(const Context& ctx, const Interaction& in, const Sensed& st,
+                   const ArmSolver& s, const ArmIkResult& fin) {
+  const GraspResult& g = s.grasp;
+  const ArmOutputRig& rig = *s.rig;
+  const ArmRig& a = rig.bones.rig;
+  const double twist = fin.wrist_twist_deg;
+  // the hand relative to the forearm, roughly aligned (twist only)
+  const Quat R_FH_rough =
+      a.R_FH_rest * glm::angleAxis(twist * M_PI / 180, a.hand_long_H);
+  // the via point pulls the wrist toward the body (SPEC §7); the final
+  // approach is planned for the palm with the hand still roughly aligned,
+  // so the wrist bend of the last phase does not swing the palm about
+  const Vec3 palm_fin = PalmPoint(rig, fin.p_WW, fin.pose.R_WH);
+  const Vec3 via = PullInPoint(s.p_start_wrist, g.p_WT, st.p_WS,
+                               a.upper_len + a.fore_len, st.axes.up);
+  const Vec3 pre = ApproachPoint(s.p_start_palm, palm_fin, g.hand_long_W);
+  ArmIkResult ik_via =
+      SolveArm(ctx, in, st, s, via, g.hand_long_W, g.hand_back_W);
+  if (ik_via.status != IkStatus::kOk) ik_via = fin;
+  const ArmIkResult ik_pre = SolveForPalm(ctx, in, st, s, pre, R_FH_rough, fin);
+  ReachKeys keys;
+  ArmLocalFromWorld(rig, ik_via.pose, twist, st.R_W_parent, &keys.pull_in);
+  ArmLocalFromWorld(rig, ik_pre.pose, twist, st.R_W_parent, &keys.extend);
+  ArmLocalFromWorld(rig, fin.pose, twist, st.R_W_parent, &keys.final_pose);
+  ArmPose rough = fin.pose;
+  rough.R_WH = fin.pose.R_WF * R_FH_rough;
+  ArmLocalFromWorld(rig, rough, twist, st.R_W_parent, &keys.hand_rough);
+  keys.open = s.open.empty() ? keys.final_pose : s.open;
+  keys.closed = s.closed.empty() ? keys.final_pose : s.closed;
+  keys.close = s.reached;
+  return keys;
+}
+
+}  // namespace
+
 bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
               ArmSolver* s, bool start) {
   if (!SolveGrasp(*in, st, s)) {
@@ -175,38 +263,17 @@ bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
   s->reached = fin.reached;
   const Character& c = *in->ch->character;
   const ArmOutputRig& rig = *s->rig;
-  if (start) s->p_start_wrist = c.BonePosition(rig.bones.hand);
-  const ArmRig& a = rig.bones.rig;
-  const Vec3 via = PullInPoint(s->p_start_wrist, g.p_WT, st.p_WS,
-                               a.upper_len + a.fore_len);
-  const Vec3 pre = ApproachPoint(s->p_start_wrist, g.p_WT, g.hand_long_W);
-  ArmIkResult ik_via = SolveArm(ctx, *in, st, *s, via, g.hand_long_W,
-                                g.hand_back_W);
-  ArmIkResult ik_pre = SolveArm(ctx, *in, st, *s, pre, g.hand_long_W,
-                                g.hand_back_W);
-  if (ik_via.status != IkStatus::kOk) ik_via = fin;
-  if (ik_pre.status != IkStatus::kOk) ik_pre = fin;
-  ReachKeys keys;
-  const double twist = fin.wrist_twist_deg;
-  ArmLocalFromWorld(rig, ik_via.pose, twist, st.R_W_parent, &keys.pull_in);
-  ArmLocalFromWorld(rig, ik_pre.pose, twist, st.R_W_parent, &keys.extend);
-  ArmLocalFromWorld(rig, fin.pose, twist, st.R_W_parent, &keys.final_pose);
-  ArmPose rough = fin.pose;
-  rough.R_WH = fin.pose.R_WF * a.R_FH_rest *
-               glm::angleAxis(twist * M_PI / 180, a.hand_long_H);
-  ArmLocalFromWorld(rig, rough, twist, st.R_W_parent, &keys.hand_rough);
-  keys.open = s->open.empty() ? keys.final_pose : s->open;
-  keys.closed = s->closed.empty() ? keys.final_pose : s->closed;
-  keys.close = s->reached;
   if (start) {
-    const ArmPose now{c.BoneRotation(rig.bones.upper_arm),
-                      c.BoneRotation(rig.bones.forearm),
-                      c.BoneRotation(rig.bones.hand)};
-    const std::array<double, 3> path{PoseDistance(a, now, ik_via.pose),
-                                     PoseDistance(a, ik_via.pose, ik_pre.pose),
-                                     PoseDistance(a, ik_pre.pose, fin.pose)};
+    s->p_start_wrist = c.BonePosition(rig.bones.hand);
+    s->p_start_palm =
+        PalmPoint(rig, s->p_start_wrist, c.BoneRotation(rig.bones.hand));
+  }
+  const ReachKeys keys = GrabKeys(ctx, *in, st, *s, fin);
+  if (start) {
+    // time the records along the palm's actual path (one speed bell)
     s->sent = ReadSlotRotations(c, rig);
-    s->motion.Start(rig, s->sent, keys, PlanReachTiming(in->duration, path));
+    s->motion.StartAlongPalmPath(rig, s->sent, keys, in->duration, st.p_WS,
+                                 st.R_W_parent);
   } else {
     s->motion.Retarget(keys, in->t);
   }

@@ -25,8 +25,8 @@ struct CharacterEntry {
 struct Sensed {
   Vec3 p_WO{0.0};
   Quat R_WO{1, 0, 0, 0};
-  Vec3 p_WS{0.0};          // shoulder
-  Quat R_WA{1, 0, 0, 0};   // arms bone (body rotation)
+  Vec3 p_WS{0.0};               // shoulder
+  Quat R_WA{1, 0, 0, 0};        // arms bone (body rotation)
   Quat R_W_parent{1, 0, 0, 0};  // upper arm's parent
   BodyAxes axes;
 };
@@ -44,14 +44,15 @@ struct ArmSolver {
   int primitive = 0;
   int direction = 0;
   const ArmOutputRig* rig = nullptr;
-  GraspResult grasp;         // latest, world
-  Glue glue;                 // contact frame in the object frame
+  GraspResult grasp;           // latest, world
+  Glue glue;                   // contact frame in the object frame
   SlotRotations open, closed;  // finger slots of the grip pose
   ReachMotion motion;
-  SlotRotations sent;        // last values sent (all slots)
+  SlotRotations sent;  // last values sent (all slots)
   bool reached = false;
-  Vec3 p_start_wrist{0.0};   // wrist when the GRAB began
-  Sensed snap;               // state of the last solve (change measure)
+  Vec3 p_start_wrist{0.0};  // wrist when the GRAB began
+  Vec3 p_start_palm{0.0};   // palm when the GRAB began
+  Sensed snap;              // state of the last solve (change measure)
   bool moved_in_pull = false;
   bool force_solve = false;  // HOLD: solve on the next frame whatever moved
   int counter = 0;           // frames since a small change (phase 2)
@@ -99,6 +100,8 @@ struct Context {
 // Logs through the sink (if any).
 void Log(const Context& ctx, LogLevel level, const std::string& message);
 
+// The contact of one arm now (glued contact on the object as it is now).
+ContactInfo ContactNow(const Interaction& in, const ArmSolver& s);
 // Reads the state; false (with *why) for non-finite values.
 bool Sense(const Interaction& in, const ArmSolver& s, Sensed* out,
            std::string* why);
@@ -129,8 +132,7 @@ void StepHold(const Context& ctx, Interaction* in, ArmSolver* s,
 void StepCarry(const Context& ctx, Interaction* in,
                const std::vector<Sensed>& st);
 // Prepares the carry state when an interaction switches to `action`.
-void EnterAction(Interaction* in, Action action,
-                 const std::vector<Sensed>& st);
+void EnterAction(Interaction* in, Action action, const std::vector<Sensed>& st);
 
 // Change measure of SPEC §8 between two states [m].
 double ChangeMeasure(const Sensed& a, const Sensed& b);

@@ -44,8 +44,8 @@ Quat ObjectRotationFor(const Glue& g, const Vec3& long_W, const Vec3& back_W) {
 }
 
 // Current wrist, hand rotation and palm of one arm.
-void HandNow(const Interaction& in, const ArmSolver& s, Vec3* p_WW,
-             Quat* R_WH, Vec3* p_palm) {
+void HandNow(const Interaction& in, const ArmSolver& s, Vec3* p_WW, Quat* R_WH,
+             Vec3* p_palm) {
   const Character& c = *in.ch->character;
   *p_WW = c.BonePosition(s.rig->bones.hand);
   *R_WH = glm::normalize(c.BoneRotation(s.rig->bones.hand));
@@ -137,8 +137,7 @@ void EnterAction(Interaction* in, Action action,
   if (action == Action::kCarrySteady) {
     in->R_WO_steady0 = st[0].R_WO;
     in->up0 = UpNow(*in);
-    in->R_carry0 =
-        glm::normalize(c.BoneRotation(c.Parent(s.rig->bones.hand)));
+    in->R_carry0 = glm::normalize(c.BoneRotation(c.Parent(s.rig->bones.hand)));
   } else if (action == Action::kCarryAsIs) {
     for (ArmSolver& a : in->arms) {
       a.frozen = ReadSlotRotations(c, *a.rig);

@@ -75,14 +75,6 @@ TEST(Cli, ZeroSizeGripSiteIsARuntimeErrorNamingTheSite) {
   EXPECT_NE(r.err.find("grip_ball"), std::string::npos) << r.err;
 }
 
-TEST(Cli, CommandsOfLaterIssuesSaySoAndFail) {
-  Result reach = Objik({"run", "reach"});
-  EXPECT_EQ(reach.code, kExitRuntimeError);
-  EXPECT_NE(reach.err.find("not implemented yet"), std::string::npos);
-  Result script = Objik({"view", "--headless", "--script", "x.txt"});
-  EXPECT_EQ(script.code, kExitRuntimeError);
-}
-
 TEST(Cli, RunAllRunsTheRegisteredSuiteAndNamesWhatIsMissing) {
   const fs::path out = fs::temp_directory_path() / "objik_cli_test" / "all";
   fs::remove_all(out);

@@ -50,7 +50,9 @@ Primitive Sphere(double r) {
 }
 
 // The ball ahead of the right shoulder (0, -0.2, 1.4715) of the rig.
-FakeObject Ball(Vec3 p = {0.33, -0.25, 1.2}) { return FakeObject(p, {Sphere(0.04)}); }
+FakeObject Ball(Vec3 p = {0.33, -0.25, 1.2}) {
+  return FakeObject(p, {Sphere(0.04)});
+}
 
 void RunFor(Framework* fw, double seconds) {
   for (int i = 0; i < std::lround(seconds / kDt); ++i) fw->Update(kDt);
@@ -117,8 +119,8 @@ TEST(Framework, InvalidPrimitiveIndexFallsBackToTheFirst) {
   FakeCharacter rig = BuildHumanoidRig();
   FakeObject ball = Ball();
   Framework fw;
-  const int id = fw.NewInteraction(&rig, &ball, 0.6, Arm::kRight,
-                                   Action::kGrab, 7);
+  const int id =
+      fw.NewInteraction(&rig, &ball, 0.6, Arm::kRight, Action::kGrab, 7);
   EXPECT_GE(id, 0);
 }
 
@@ -136,7 +138,29 @@ TEST(Framework, BadPoseInTheLoopIsReportedThenEndsTheInteraction) {
   EXPECT_FALSE(fw.Info(id).last_error.empty());
   RunFor(&fw, kMaxBadFrames * kDt);
   EXPECT_FALSE(fw.Info(id).alive);
-  EXPECT_FALSE(log.empty());
+  ASSERT_FALSE(log.empty());
+  // the level leads the text
+  EXPECT_EQ(log.front().rfind("[warning] ", 0), 0u) << log.front();
+  EXPECT_EQ(log.back().rfind("[error] ", 0), 0u) << log.back();
+}
+
+TEST(Framework, InfoGivesTheContactAndThePalmOnIt) {
+  FakeCharacter rig = BuildHumanoidRig();
+  FakeObject ball = Ball();
+  Framework fw;
+  const int id = fw.NewInteraction(&rig, &ball);
+  RunFor(&fw, 0.7);
+  const InteractionInfo info = fw.Info(id);
+  ASSERT_EQ(info.contacts.size(), 1u);
+  const ContactInfo& k = info.contacts[0];
+  EXPECT_EQ(k.arm, Arm::kRight);
+  EXPECT_NEAR(glm::length(k.p_WC - ball.Position()), 0.04, 1e-9);
+  EXPECT_LT(k.palm_error_m, 1e-6);
+  EXPECT_LT(glm::length(k.p_W_palm - fw.HandPosition(id)), 1e-12);
+  EXPECT_LT(k.axis_error_deg, 1e-4);
+  EXPECT_NEAR(glm::length(k.hand_long_W), 1, 1e-12);
+  EXPECT_NEAR(glm::dot(k.hand_long_W, k.hand_back_W), 0, 1e-9);
+  EXPECT_LT(glm::length(k.p_WT - k.p_WW), 1e-6);  // the wrist on its target
 }
 
 TEST(Framework, OutOfReachStretchesWithOpenFingersAndClosesWhenBack) {
@@ -152,8 +176,8 @@ TEST(Framework, OutOfReachStretchesWithOpenFingersAndClosesWhenBack) {
   // stretched toward the ball: the wrist an arm's length from the shoulder
   const Skeleton sk = IdentifySkeleton(BuildHumanoidRig());
   const ArmBones& arm = sk.arms[0];
-  const double reach = glm::length(rig.BonePosition(arm.hand) -
-                                   rig.BonePosition(arm.upper_arm));
+  const double reach =
+      glm::length(rig.BonePosition(arm.hand) - rig.BonePosition(arm.upper_arm));
   EXPECT_NEAR(reach, arm.rig.upper_len + arm.rig.fore_len, 1e-6);
   ball.SetPosition({0.33, -0.25, 1.2});
   RunFor(&fw, 0.4);
@@ -194,8 +218,7 @@ TEST(Framework, CarryPlacesTheObjectOnTheAnimatedHand) {
     rig.SetLocalRotation(upper, glm::angleAxis(-0.05 * i, Vec3(0, 1, 0)) *
                                     rig.calls()[0].rotation_P);
     fw.Update(kDt);
-    EXPECT_NEAR(glm::length(fw.HandPosition(id) - ball.Position()), 0.04,
-                1e-9);
+    EXPECT_NEAR(glm::length(fw.HandPosition(id) - ball.Position()), 0.04, 1e-9);
   }
   for (size_t i = before; i < rig.calls().size(); ++i) {
     EXPECT_EQ(rig.calls()[i].flag, BoneFlag::kFingers);
@@ -211,7 +234,8 @@ TEST(Framework, MostRecentCarryPlacesTheObject) {
   FakeCharacter rig = BuildHumanoidRig();
   FakeObject ball = Ball({0.35, 0.0, 1.2});
   Framework fw;
-  const int r = fw.NewInteraction(&rig, &ball, 0.6, Arm::kRight, Action::kCarry);
+  const int r =
+      fw.NewInteraction(&rig, &ball, 0.6, Arm::kRight, Action::kCarry);
   const int l = fw.NewInteraction(&rig, &ball, 0.6, Arm::kLeft, Action::kCarry);
   ASSERT_GE(r, 0);
   ASSERT_GE(l, 0);
@@ -238,15 +262,13 @@ TEST(Framework, CarrySteadyTurnsTheObjectOnlyAboutTheUpAxis) {
   const BoneId fore = sk.arms[0].forearm;
   const Quat rest = rig.calls()[1].rotation_P;
   for (int i = 1; i <= 10; ++i) {
-    rig.SetLocalRotation(fore, glm::angleAxis(0.04 * i, glm::normalize(
-                                                            Vec3(1, 1, 1))) *
-                                   rest);
+    rig.SetLocalRotation(
+        fore, glm::angleAxis(0.04 * i, glm::normalize(Vec3(1, 1, 1))) * rest);
     fw.Update(kDt);
     const Vec3 up(0, 0, 1);
     EXPECT_LT(glm::length(ball.Rotation() * glm::conjugate(R0) * up - up),
               1e-9);
-    EXPECT_NEAR(glm::length(fw.HandPosition(id) - ball.Position()), 0.04,
-                1e-9);
+    EXPECT_NEAR(glm::length(fw.HandPosition(id) - ball.Position()), 0.04, 1e-9);
   }
 }
 

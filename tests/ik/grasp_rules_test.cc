@@ -45,8 +45,8 @@ TEST(GraspCylinder, TouchesTheSideFacingTheHandWithThePalmTowardTheAxis) {
     EXPECT_GT(glm::dot(r.hand_back_W,
                        arm == Arm::kRight ? job.axes.right : -job.axes.right),
               0);
-    // 15° off the cross-section, fingers tilted toward the thumb
-    EXPECT_NEAR(glm::dot(r.hand_long_W, Vec3(0, 0, 1)), kSin15, 1e-12);
+    // 15° off the cross-section, fingers tilted toward the little finger
+    EXPECT_NEAR(glm::dot(r.hand_long_W, Vec3(0, 0, 1)), -kSin15, 1e-12);
     EXPECT_NEAR(glm::dot(r.hand_thumb_W, Vec3(0, 0, 1)), kCos15, 1e-12);
     EXPECT_EQ(r.pose, GripPoseType::kCylinder);
     EXPECT_DOUBLE_EQ(r.size_m, 0.08);

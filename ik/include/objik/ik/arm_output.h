@@ -43,8 +43,8 @@ struct ArmOutputRig {
   bool ok = false;
   std::string reason;  // why not ok
   Arm arm = Arm::kRight;
-  ArmBones bones;      // from IdentifySkeleton
-  HandRig hand;        // fingers (BuildHandRig)
+  ArmBones bones;  // from IdentifySkeleton
+  HandRig hand;    // fingers (BuildHandRig)
   std::vector<ArmSlot> slots;
   int twist_count = 0;
   int hand_slot = 2;
@@ -96,6 +96,14 @@ void SendSlots(Character* character, const ArmOutputRig& rig,
 // The palm point (HandRig::p_H_palm) for a wrist position and hand
 // rotation (where the contact point lies when the hand grips, SPEC §4).
 Vec3 PalmPoint(const ArmOutputRig& rig, const Vec3& p_WW, const Quat& R_WH);
+
+// Forward kinematics of the arm, twist and hand slots: the wrist (hand bone
+// origin) *p_WW and hand rotation *R_WH in world for the parent-local
+// `rotations`, the upper arm's origin at p_WS and its parent turned by
+// R_W_parent (the rest translations as SendSlots sends them).
+void ForwardSlots(const ArmOutputRig& rig, const Vec3& p_WS,
+                  const Quat& R_W_parent, const SlotRotations& rotations,
+                  Vec3* p_WW, Quat* R_WH);
 
 }  // namespace objik::ik
 

@@ -4,9 +4,11 @@
 #ifndef OBJIK_IK_FRAMEWORK_H_
 #define OBJIK_IK_FRAMEWORK_H_
 
+#include <cmath>
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "objik/ik/arm_ik.h"
 #include "objik/ik/character.h"
@@ -32,8 +34,12 @@ enum class RecomputePolicy {
 // Severity of a log message.
 enum class LogLevel { kInfo, kWarning, kError };
 
+// Returns "info", "warning" or "error".
+const char* LogLevelName(LogLevel level);
+
 // Where the framework's messages go (the host may route them to stderr or a
-// logging library); none by default.
+// logging library); none by default. Each message starts with its level in
+// brackets, e.g. "[warning] interaction 2: ...".
 using LogSink = std::function<void(LogLevel level, const std::string& message)>;
 
 // Phase 2 change measure = |Δp_object| + |Δp_shoulder| + kRotationToMeters ×
@@ -55,17 +61,36 @@ inline constexpr int kMaxBadFrames = 10;
 inline constexpr double kBothCarryForward = 0.55;  // SPEC §2 "suitable"
 inline constexpr double kBothCarryDown = 0.3;      // SPEC §2 "suitable"
 
+// Where one arm of an interaction touches its object, and where its hand
+// is now (for palm-vs-contact errors). World frame; NaN before the grasp
+// was solved.
+struct ContactInfo {
+  Arm arm = Arm::kRight;
+  Vec3 p_WC{std::nan("")};             // contact point on the object now [m]
+  Vec3 hand_long_W{std::nan("")};      // hand long axis target, unit
+  Vec3 hand_back_W{std::nan("")};      // back-of-hand axis target, unit
+  Vec3 p_WT{std::nan("")};             // wrist target for the contact [m]
+  Vec3 p_W_palm{std::nan("")};         // palm point now (HandPosition) [m]
+  Vec3 p_WW{std::nan("")};             // wrist now [m]
+  Quat R_WH{1, 0, 0, 0};               // hand rotation now
+  double palm_error_m = std::nan("");  // |p_W_palm - p_WC|
+  // Largest angle between the hand's long / back axes now (rest-pose hand
+  // axes of the skeleton, turned by R_WH) and their targets [deg].
+  double axis_error_deg = std::nan("");
+};
+
 // A snapshot of one interaction for hosts and experiments.
 struct InteractionInfo {
   bool alive = false;
   Action action = Action::kGrab;
   ReachPhase phase = ReachPhase::kDone;  // GRAB only
-  bool reached = false;       // the last solve reached its target
-  bool grabbed = false;       // HasGrabbed
-  bool places_object = false; // this interaction sets the object's pose
-  int recomputes = 0;         // arm solutions computed (all arms)
-  double elapsed_s = 0;       // since NewInteraction
-  std::string last_error;     // last running error, "" if none
+  bool reached = false;                  // the last solve reached its target
+  bool grabbed = false;                  // HasGrabbed
+  bool places_object = false;         // this interaction sets the object's pose
+  int recomputes = 0;                 // arm solutions computed (all arms)
+  double elapsed_s = 0;               // since NewInteraction
+  std::string last_error;             // last running error, "" if none
+  std::vector<ContactInfo> contacts;  // one per arm, right first
 };
 
 // Owns the interactions. Not thread-safe; characters and objects are not
