@@ -15,13 +15,17 @@ constexpr double kUnitTolerance = 1e-6;
 constexpr double kMinTargetDistance = 1e-9;  // [m]
 constexpr double kRadToDeg = 180.0 / M_PI;
 
-bool Finite(const Vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
+// The checks below combine with `&` rather than `&&`: a valid job (the step
+// loop's case) runs every check anyway, so straight-line code without a
+// branch per check costs less; they accept and refuse exactly what the
+// short-circuit chain did.
 
-bool Finite(const Quat& q) {
-  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) &&
-         std::isfinite(q.z);
+// 0 for a finite v, NaN otherwise (0 · ±inf and 0 · NaN are NaN); sums of
+// these are 0 exactly when every term is finite.
+double NotFinite(const Vec3& v) { return 0 * v.x + 0 * v.y + 0 * v.z; }
+
+double NotFinite(const Quat& q) {
+  return (0 * q.w + 0 * q.x) + (0 * q.y + 0 * q.z);
 }
 
 // |v| within kUnitTolerance of 1 (|v|² − 1 ≈ 2(|v| − 1); no square root).
@@ -30,16 +34,27 @@ bool Unit(const Vec3& v) {
   return std::abs(glm::dot(v, v) - 1) < 2 * kUnitTolerance;
 }
 
-bool UnitPair(const Vec3& a, const Vec3& b) {
-  return Unit(a) && Unit(b) && std::abs(glm::dot(a, b)) < kUnitTolerance;
+// |a · b| below kUnitTolerance; false for a non-finite a or b.
+bool Orthogonal(const Vec3& a, const Vec3& b) {
+  return std::abs(glm::dot(a, b)) < kUnitTolerance;
+}
+
+// Unit body axes, pairwise orthogonal.
+bool ValidAxes(const BodyAxes& axes) {
+  return Unit(axes.right) & Unit(axes.up) & Unit(axes.forward) &
+         Orthogonal(axes.right, axes.up) & Orthogonal(axes.up, axes.forward) &
+         Orthogonal(axes.right, axes.forward);
 }
 
 bool ValidRig(const ArmRig& rig) {
-  return Unit(rig.upper_dir_U) && Unit(rig.fore_dir_F) &&
-         Unit(rig.elbow_axis_F) && UnitPair(rig.hand_long_H, rig.hand_back_H) &&
-         Finite(rig.R_UF_rest) && Finite(rig.R_FH_rest) &&
-         rig.upper_len > 0 && rig.fore_len > 0 && rig.hand_len >= 0 &&
-         rig.hand_thickness >= 0 && std::isfinite(rig.elbow_rest_rad);
+  return Unit(rig.upper_dir_U) & Unit(rig.fore_dir_F) & Unit(rig.elbow_axis_F) &
+         Unit(rig.hand_long_H) & Unit(rig.hand_back_H) &
+         Orthogonal(rig.hand_long_H, rig.hand_back_H) &
+         (NotFinite(rig.R_UF_rest) + NotFinite(rig.R_FH_rest) +
+              0 * rig.elbow_rest_rad ==
+          0) &
+         (rig.upper_len > 0) & (rig.fore_len > 0) & (rig.hand_len >= 0) &
+         (rig.hand_thickness >= 0);
 }
 
 // Signed angle of the rotation about `axis` left in q (its twist) [rad],
@@ -67,23 +82,21 @@ const char* IkMethodName(IkMethod method) {
 }
 
 bool ArmIkJob::Validate() const {
-  if (arm != Arm::kRight && arm != Arm::kLeft) return false;
-  if (!UnitPair(axes.right, axes.up) || !UnitPair(axes.up, axes.forward) ||
-      !UnitPair(axes.right, axes.forward)) {
-    return false;
-  }
-  if (!Finite(p_WS) || !Finite(p_WT) || !UnitPair(hand_long_W, hand_back_W)) {
-    return false;
-  }
-  if (!ValidRig(rig)) return false;
-  if (glm::length(p_WT - p_WS) < kMinTargetDistance) return false;
+  const Vec3 p_ST = p_WT - p_WS;
+  bool ok = (arm == Arm::kRight) | (arm == Arm::kLeft);
+  ok &= ValidAxes(axes) & ValidRig(rig);
+  ok &= Unit(hand_long_W) & Unit(hand_back_W) &
+        Orthogonal(hand_long_W, hand_back_W);
+  ok &= NotFinite(p_WS) + NotFinite(p_WT) == 0;
+  // |p_ST| ≥ kMinTargetDistance, squared (false for NaN)
+  ok &= glm::dot(p_ST, p_ST) >= kMinTargetDistance * kMinTargetDistance;
   if (method != IkMethod::kAnalytic) {
-    if (!(tolerance_m > 0) || max_iterations < 1) return false;
-    if (!Finite(start.R_WU) || !Finite(start.R_WF) || !Finite(start.R_WH)) {
-      return false;
-    }
+    ok &= (tolerance_m > 0) & (max_iterations >= 1) &
+          (NotFinite(start.R_WU) + NotFinite(start.R_WF) +
+               NotFinite(start.R_WH) ==
+           0);
   }
-  return true;
+  return ok;
 }
 
 ArmIkResult ArmIkJob::Run() const {

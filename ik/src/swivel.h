@@ -75,7 +75,6 @@ struct WristSamples {
 // = m) would jump between the range ends when the deviations are nearly
 // flat in the swivel.
 double WristSwivelDeg(const WristSamples& samples);
-double WristSwivelDeg(const WristSamples& samples);
 
 // The self-collision swivel for an across-the-body angle [deg] (see
 // kAcrossStartDeg), in [kMinSwivelDeg, kMaxSwivelDeg].
