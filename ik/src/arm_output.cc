@@ -40,6 +40,20 @@ std::vector<BoneId> OrderedTwist(const Character& c, const ArmBones& arm) {
   return twist;
 }
 
+// The axis twist bone `t` turns about, forearm frame: its hinge axis when
+// it has exactly one (a hinge cannot follow a twist about another axis; a
+// MuJoCo forearm-twist hinge lies along the forearm, which can be several
+// degrees off the hand's long axis), else the neutral hand's long axis.
+Vec3 TwistAxis(const Character& c, const ArmBones& b, BoneId t,
+               const Quat& R_FT_rest) {
+  const ArmRig& a = b.rig;
+  const Vec3 L_F = glm::normalize(a.R_FH_rest * a.hand_long_H);
+  Vec3 axis_T(0.0);
+  if (!c.BoneHingeAxis(t, &axis_T) || glm::length(axis_T) < 1e-9) return L_F;
+  const Vec3 axis_F = glm::normalize(R_FT_rest * axis_T);
+  return glm::dot(axis_F, L_F) < 0 ? -axis_F : axis_F;
+}
+
 }  // namespace
 
 ArmOutputRig BuildArmOutputRig(const Character& c, const Skeleton& skeleton,
@@ -68,6 +82,7 @@ ArmOutputRig BuildArmOutputRig(const Character& c, const Skeleton& skeleton,
                             (c.BonePosition(t) - c.BonePosition(b.forearm)));
     rig.twist_share.push_back(b.twist_in_series ? (i + 1.0) / n
                                                 : (i + 1.0) / (n + 1));
+    rig.twist_axis_F.push_back(TwistAxis(c, b, t, rig.R_FT_rest.back()));
   }
   rig.hand_slot = static_cast<int>(rig.slots.size());
   rig.slots.push_back(MakeSlot(c, b.hand, kGroupHand, BoneFlag::kHand));
@@ -91,11 +106,13 @@ ArmOutputRig BuildArmOutputRig(const Character& c, const Skeleton& skeleton,
 
 Quat TwistBoneWorld(const ArmOutputRig& rig, const ArmPose& pose,
                     double wrist_twist_deg, int i) {
-  // the neutral hand's long axis in the forearm frame is the twist axis
+  // the bone's twist axis (its hinge, else the neutral hand's long axis)
   const ArmRig& a = rig.bones.rig;
-  const Vec3 L_F = glm::normalize(a.R_FH_rest * a.hand_long_H);
+  const Vec3 axis_F = i < static_cast<int>(rig.twist_axis_F.size())
+                          ? rig.twist_axis_F[i]
+                          : glm::normalize(a.R_FH_rest * a.hand_long_H);
   const double angle = rig.twist_share[i] * wrist_twist_deg * kDegToRad;
-  return glm::normalize(pose.R_WF * glm::angleAxis(angle, L_F) *
+  return glm::normalize(pose.R_WF * glm::angleAxis(angle, axis_F) *
                         rig.R_FT_rest[i]);
 }
 

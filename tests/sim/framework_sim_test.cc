@@ -122,19 +122,22 @@ TEST_F(FrameworkSimTest, GrabsTheMugHandleInTime) {
   EXPECT_TRUE(fw_.Info(id).reached);
   double palm_mm = 0, axis_deg = 0;
   MeasureHold(id, 10, &palm_mm, &axis_deg);
-  // measured, not yet bounded (see the disabled test below)
+  // measured here, bounded in PalmLiesOnTheMugHandleContact
   std::printf("grab %.3f s, palm error %.1f mm, hand axis error %.1f deg\n", t,
               palm_mm, axis_deg);
   RecordProperty("palm_error_mm", std::to_string(palm_mm));
   RecordProperty("hand_axis_error_deg", std::to_string(axis_deg));
 }
 
-// KNOWN GAP (enable with --gtest_also_run_disabled_tests): the arm IK puts
-// the wrist at ~84 deg extension and ~54 deg radial deviation for this
-// handle (a ~86 deg swing), beyond r_wrist_flex (-70..80) and r_wrist_dev
-// (-20..35), so MuJoCo's hinges leave the hand ~60 deg off and the palm
-// ~137 mm from the contact. Needs a joint-range-aware swivel / grasp choice.
-TEST_F(FrameworkSimTest, DISABLED_PalmLiesOnTheMugHandleContact) {
+// The palm on the handle's contact and the hand on its axes right after the
+// grab. Axis bound 2 deg: the forearm-twist hinge now takes the twist
+// exactly (ArmOutputRig::twist_axis_F), but the hand's two hinges
+// (r_wrist_flex, r_wrist_dev) cannot take an arbitrary rotation; for this
+// grasp their best fit leaves ~0.9 deg (static solve on the untouched mug:
+// palm 0.3 mm, axis 0.9 deg; here 0.1 mm, 0.3 deg). 2 deg keeps margin over
+// that fit residual while still catching a twist or Euler-branch error
+// (those were 2-60 deg).
+TEST_F(FrameworkSimTest, PalmLiesOnTheMugHandleContact) {
   Start();
   int id = -1;
   GrabMug(&id);
@@ -142,7 +145,35 @@ TEST_F(FrameworkSimTest, DISABLED_PalmLiesOnTheMugHandleContact) {
   double palm_mm = 0, axis_deg = 0;
   MeasureHold(id, 10, &palm_mm, &axis_deg);
   EXPECT_LT(palm_mm, 1.0);
-  EXPECT_LT(axis_deg, 1.0);
+  EXPECT_LT(axis_deg, 2.0);
+  std::printf("hold: palm error %.2f mm, hand axis error %.2f deg\n", palm_mm,
+              axis_deg);
+}
+
+// KNOWN GAP (enable with --gtest_also_run_disabled_tests): the mug is not
+// carried during GRAB / HOLD (free body), and the kinematically closed
+// fingers penetrate it (index / middle tips ~4-10 mm into mug_cup and
+// mug_handle_top: the closed grip pose curls them past the 12 mm bar into
+// the cup wall), so MuJoCo pushes it away; HOLD follows the glued contact
+// (SPEC §2) and pushes again. The mug drifts ~6 cm by the end of the grab
+// and ~0.34 m within 1 s of HOLD until it is out of reach (palm ~276 mm,
+// fingers open). The fix belongs in the grip pose (fingers stopping at the
+// surface) or in the host (finger-object contacts while gripping), not in
+// the arm IK. Measured after 1 s of HOLD.
+TEST_F(FrameworkSimTest, DISABLED_HeldMugStaysWhereItWasGrabbed) {
+  Start();
+  int id = -1;
+  GrabMug(&id);
+  ASSERT_TRUE(fw_.HasGrabbed(id));
+  const ik::Vec3 p0 = mug_->Position();
+  double palm_mm = 0, axis_deg = 0;
+  MeasureHold(id, static_cast<int>(std::lround(1.0 / dt())), &palm_mm,
+              &axis_deg);
+  const double drift_mm = 1e3 * glm::length(mug_->Position() - p0);
+  EXPECT_LT(drift_mm, 5.0);
+  EXPECT_LT(palm_mm, 1.0);
+  std::printf("1 s hold: mug drift %.1f mm, palm error %.1f mm, axis %.1f deg\n",
+              drift_mm, palm_mm, axis_deg);
 }
 
 TEST_F(FrameworkSimTest, CarriedMugFollowsTheAnimatedHand) {
@@ -267,10 +298,11 @@ TEST_F(FrameworkRelease, MugReleasedBetweenStepsLeavesWithTheLaggedVelocity) {
 }
 
 // KNOWN GAP (enable with --gtest_also_run_disabled_tests): with the arm
-// simulated the mug handle is at the edge of reach (elbow ~10 deg in the
-// kinematic solve), the trunk sags a little and the wrist cannot take the
-// pose (see DISABLED_PalmLiesOnTheMugHandleContact): the fingers stay open
-// (reached = false) and the palm stays ~60 mm off.
+// simulated the joints do not reach the IK targets: at the end of the grab
+// the palm is ~65 mm and the hand ~32 deg off (r_wrist_dev ~30 deg against
+// ~-3 deg kinematic, forearm twist ~-7 deg against ~-21 deg), and it is the
+// same with the hand-mug contacts switched off (so it is tracking, not the
+// mug being pushed; see DISABLED_HeldMugStaysWhereItWasGrabbed for that).
 TEST_F(FrameworkSimTest, DISABLED_DynamicArmGrabsTheMugHandle) {
   Start(DriveMode::kDynamic);
   int id = -1;

@@ -57,6 +57,12 @@ struct ArmOutputRig {
   // forearm (twist_count). Series: i/n (the last carries all, the hand
   // none). Parallel (ordered from the elbow): i/(n+1), the hand all.
   std::vector<double> twist_share;
+  // Axis each twist bone turns about, forearm frame, unit (twist_count):
+  // the bone's own hinge axis when the character reports one (so a hinge
+  // joint can take the twist exactly), else the neutral hand's long axis.
+  // Oriented along the hand's long axis (a positive twist turns the same
+  // way about both).
+  std::vector<Vec3> twist_axis_F;
   // Finger slot of (finger, knuckle), -1 if unused.
   std::array<std::array<int, kPoseKnuckles>, kPoseFingers> finger_slot;
 };
@@ -69,7 +75,8 @@ ArmOutputRig BuildArmOutputRig(const Character& character,
 // Writes the parent-local rotations of the arm, twist and hand slots into
 // `out` (resized to the slot count) so that the bones' world rotations are
 // pose.R_WU, pose.R_WF and pose.R_WH, the twist bones turned by their share
-// of `wrist_twist_deg` about the neutral hand's long axis. `R_W_parent` is
+// of `wrist_twist_deg` about their twist axis (twist_axis_F; the hand slot
+// takes what that leaves of the hand's rotation). `R_W_parent` is
 // the current world rotation of the upper arm's parent bone.
 void ArmLocalFromWorld(const ArmOutputRig& rig, const ArmPose& pose,
                        double wrist_twist_deg, const Quat& R_W_parent,
