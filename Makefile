@@ -5,7 +5,7 @@ ASAN_BUILD  ?= build-asan
 JOBS        ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build build-asan run test test-release test-asan view bench format clean
+.PHONY: all deps build build-asan run test test-release test-asan view bench format clean baseline
 
 all: build
 
@@ -54,3 +54,12 @@ format:
 
 clean:
 	rm -rf $(BUILD) $(ASAN_BUILD)
+
+# Rewrites the regression baselines (results/baseline/*.summary.json) from
+# the small seeded runs that tests/experiments/regression_test.cc repeats.
+# Deliberate: run it only when a change in the figures is intended.
+baseline: build
+	$(BUILD)/bin/objik run reach --trials 20 --seed 1 --out results/baseline
+	$(BUILD)/bin/objik run jitter --trials 2 --seed 1 --out results/baseline
+	$(BUILD)/bin/objik run track --trials 6 --seed 1 --out results/baseline
+	cd results/baseline && rm -f *.csv *.gp *.png REPORT.md

@@ -58,6 +58,15 @@ void AddRun(CLI::App& app, RunArgs* args) {
       ->check(CLI::IsMember(kModes));
   run->add_option("--method", args->method, "analytic | ccd | fabrik | dls")
       ->check(CLI::IsMember(kMethods));
+  run->add_option("--obs-noise-mm", args->obs_noise_mm,
+                  "catch: observation noise per axis [mm]")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--obs-rate-hz", args->obs_rate_hz,
+                  "catch: observation rate [Hz] (0: every step)")
+      ->check(CLI::NonNegativeNumber);
+  run->add_option("--latency-ms", args->latency_ms,
+                  "catch: observation latency [ms]")
+      ->check(CLI::NonNegativeNumber);
 }
 
 }  // namespace
@@ -88,7 +97,10 @@ int RunCli(int argc, const char* const* argv, std::ostream& out,
   try {
     if (app.got_subcommand("view")) return RunView(view, out, err);
     if (app.got_subcommand("identify")) return RunIdentify(identify, out, err);
-    if (app.got_subcommand("run")) return RunExperiment(run, out, err);
+    if (app.got_subcommand("run")) {
+      run.mode_given = app.get_subcommand("run")->count("--mode") > 0;
+      return RunExperiment(run, out, err);
+    }
     return RunList(out);
   } catch (const std::exception& e) {
     err << "objik: " << e.what() << "\n";

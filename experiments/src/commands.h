@@ -41,6 +41,10 @@ struct RunArgs {
   std::string out = "results/latest";
   std::string mode = "kinematic";
   std::string method = "analytic";
+  bool mode_given = false;  // --mode was on the command line
+  double obs_noise_mm = 0;  // --obs-noise-mm (catch)
+  double obs_rate_hz = 0;   // --obs-rate-hz (catch; 0 = every step)
+  double latency_ms = 0;    // --latency-ms (catch)
 };
 int RunExperiment(const RunArgs& args, std::ostream& out, std::ostream& err);
 

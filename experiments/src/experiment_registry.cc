@@ -2,6 +2,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include "catch_experiment.h"
+#include "ik_experiments.h"
 #include "objik/exp/experiment.h"
 #include "objik/exp/metrics.h"
 #include "objik/exp/scenario.h"
@@ -18,7 +20,11 @@ namespace objik::exp {
 const ExperimentRegistry& ExperimentRegistry::BuiltIn() {
   static const ExperimentRegistry* const registry = [] {
     auto* built_in = new ExperimentRegistry;
+    built_in->Add(MakeReachExperiment());
+    built_in->Add(MakeJitterExperiment());
+    built_in->Add(MakeTrackExperiment());
     built_in->Add(MakeDemoExperiment());
+    built_in->Add(MakeCatchExperiment());
     return built_in;
   }();
   return *registry;

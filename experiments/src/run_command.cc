@@ -177,6 +177,10 @@ int RunExperiment(const RunArgs& args, std::ostream& out, std::ostream& err) {
   config.out_dir = args.out;
   config.mode = args.mode;
   config.method = args.method;
+  config.mode_given = args.mode_given;
+  config.obs_noise_mm = args.obs_noise_mm;
+  config.obs_rate_hz = args.obs_rate_hz;
+  config.latency_ms = args.latency_ms;
   config.progress = StderrIsTerminal();
   try {
     return RunExperiments(ExperimentRegistry::BuiltIn(), config,

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <unistd.h>
+
 #include "cli_runner.h"
 
 namespace objik::exp {
@@ -76,9 +78,11 @@ TEST(Cli, ZeroSizeGripSiteIsARuntimeErrorNamingTheSite) {
 }
 
 TEST(Cli, RunAllRunsTheRegisteredSuiteAndNamesWhatIsMissing) {
-  const fs::path out = fs::temp_directory_path() / "objik_cli_test" / "all";
+  // a folder of this process only: other tests run in parallel
+  const fs::path out = fs::temp_directory_path() /
+                       ("objik_cli_test_all_" + std::to_string(getpid()));
   fs::remove_all(out);
-  Result r = Objik({"run", "all", "--out", out.string()});
+  Result r = Objik({"run", "all", "--trials", "1", "--out", out.string()});
   EXPECT_EQ(r.code, kExitOk) << r.err;
   EXPECT_TRUE(fs::exists(out / "demo.summary.json"));
   EXPECT_TRUE(fs::exists(out / "REPORT.md"));

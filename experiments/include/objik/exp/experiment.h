@@ -37,6 +37,14 @@ struct RunConfig {
   std::string mode = "kinematic";          // kinematic | dynamic
   std::string method = "analytic";         // analytic | ccd | fabrik | dls
   bool progress = false;  // show progress (the CLI: stderr is a terminal)
+  // --mode was given; without it an experiment may run in its own default
+  // mode (catch: dynamic, the mode of issue 6's targets).
+  bool mode_given = false;
+  // What the catcher sees (catch; CONTRACT.md): position noise σ per axis
+  // [mm], sampling rate [Hz] (0 = every physics step), delivery delay [ms].
+  double obs_noise_mm = 0;
+  double obs_rate_hz = 0;
+  double latency_ms = 0;
 
   // mode as the simulation's drive mode.
   sim::DriveMode drive_mode() const;

@@ -1,0 +1,202 @@
+// One throw of `objik run catch` (catch_trial.h).
+#include "catch_trial.h"
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "objik/sim/mj_math.h"
+
+namespace objik::exp {
+
+// What the judge keeps between frames of one throw.
+struct CatchTrials::Judge {
+  ik::Vec3 palm_prev{NAN};  // palm at the previous frame
+  ik::Vec3 palm{NAN};       // palm now
+  double dt = 0.002;
+  double t_caught = -1;
+  bool hold_failed = false;
+  double hold_err_max_m = 0;
+};
+
+namespace {
+
+// World linear velocity of a free body's origin and its angular velocity.
+void FreeVelocity(const sim::Scene& scene, int body, ik::Vec3* v_W,
+                  ik::Vec3* w_W) {
+  const mjModel* m = scene.model();
+  const mjData* d = scene.data();
+  const int dof = m->jnt_dofadr[m->body_jntadr[body]];
+  *v_W = ik::Vec3(d->qvel[dof], d->qvel[dof + 1], d->qvel[dof + 2]);
+  const ik::Quat q = sim::ToQuat(d->xquat + 4 * body);
+  *w_W = q * ik::Vec3(d->qvel[dof + 3], d->qvel[dof + 4], d->qvel[dof + 5]);
+}
+
+}  // namespace
+
+CatchTrials::CatchTrials(sim::World* world, const sim::ThrowOptions& throws,
+                         uint64_t seed, const CatcherOptions& catcher,
+                         ik::IkMethod method)
+    : world_(world),
+      thrower_(&world->scene(), throws, seed),
+      options_(catcher),
+      method_(method),
+      seed_(seed) {}
+
+CatchTrials::~CatchTrials() { world_->stepper().SetIkUpdate(nullptr); }
+
+void CatchTrials::Close(Judge* judge, double t_release, CatchTrialResult* r) {
+  const ik::InteractionInfo info = framework_->Info(catcher_->proxy_id());
+  r->closed = true;
+  if (info.contacts.empty()) {
+    catcher_->LetGo();
+    return;
+  }
+  const ik::ContactInfo& c = info.contacts[0];
+  // the contact point in the object frame, from the proxy's grasp
+  const ProxyObject& proxy = *catcher_->proxy();
+  const ik::Vec3 p_OC =
+      glm::conjugate(proxy.Rotation()) * (c.p_WC - proxy.Position());
+  const sim::MujocoObject* object = world_->ObjectOfBody(r->thrown.body);
+  const ik::Vec3 p_WO = object->Position();
+  const ik::Vec3 p_WC = p_WO + object->Rotation() * p_OC;
+  ik::Vec3 v_WO, w_W;
+  FreeVelocity(world_->scene(), r->thrown.body, &v_WO, &w_W);
+  const ik::Vec3 v_palm = (judge->palm - judge->palm_prev) / judge->dt;
+  r->palm_err_mm = 1e3 * glm::length(c.p_W_palm - p_WC);
+  const double t = world_->stepper().time();
+  r->deflection_mm =
+      1e3 * glm::length(p_WO - thrower_.PathOf(r->thrown, t_release)
+                                   .PositionAt(t));
+  r->rel_speed_mps = glm::length(v_palm - v_WO);
+  r->rel_speed_contact_mps =
+      glm::length(v_palm - (v_WO + glm::cross(w_W, p_WC - p_WO)));
+  r->caught = r->palm_err_mm <= 1e3 * kCatchTolerance_m &&
+              r->rel_speed_mps < kMaxRelativeSpeed_mps;
+  if (r->caught) {
+    catcher_->TakeOver();
+    judge->t_caught = world_->stepper().time();
+    r->caught = catcher_->phase() == CatchPhase::kHolding;
+  } else {
+    catcher_->LetGo();
+  }
+}
+
+void CatchTrials::Hold(Judge* judge, CatchTrialResult* r) {
+  (void)r;
+  const ik::InteractionInfo carry = framework_->Info(catcher_->carry_id());
+  const ik::InteractionInfo proxy = framework_->Info(catcher_->proxy_id());
+  const double err = carry.contacts.empty()
+                         ? INFINITY
+                         : carry.contacts[0].palm_error_m;
+  judge->hold_err_max_m = std::max(judge->hold_err_max_m, err);
+  // (the error is reported, not judged: the carry places the object on
+  // the hand before the proxy's HOLD moves it, a frame behind at speed)
+  const bool ok = carry.alive && carry.places_object && proxy.alive &&
+                  proxy.reached && std::isfinite(err);
+  if (!ok) judge->hold_failed = true;
+}
+
+void CatchTrials::PredictionError(const Catcher& catcher, double t_release,
+                                  CatchTrialResult* r) const {
+  const std::vector<ik::Observation>& log = catcher.observations();
+  ik::ObservationWindow early(static_cast<int>(log.size()) + 1);
+  for (const ik::Observation& o : log) {
+    if (o.t <= t_release + kPredictionAfter_s + 1e-9) early.Push(o);
+  }
+  const ik::TrajectoryFit fit = ik::Fit(early, catcher.fit_options());
+  if (!fit.ok()) return;
+  const double t_ref = t_release + (std::isnan(r->catch_after_s)
+                                        ? r->thrown.flight_s
+                                        : r->catch_after_s);
+  const ik::Vec3 truth =
+      thrower_.PathOf(r->thrown, t_release).PositionAt(t_ref);
+  r->pred_err_300ms_mm = 1e3 * glm::length(fit.Predict(t_ref).p_WO - truth);
+  r->fit300 = fit.path;
+  r->has_fit300 = true;
+}
+
+CatchTrialResult CatchTrials::RunNext(
+    const std::function<void(sim::Stepper*)>& step) {
+  // a fresh world, framework and catcher for every throw
+  for (const auto& object : world_->objects()) object->IKStopCarrying();
+  world_->Reset();
+  framework_ = std::make_unique<ik::Framework>();
+  framework_->SetIkMethod(method_);
+  CatcherOptions options = options_;
+  CatchTrialResult r;
+  r.thrown = thrower_.Next();
+  options.observer.seed = seed_ * 100003 + r.thrown.index;
+  catcher_ = std::make_unique<Catcher>(world_, framework_.get(), options);
+  sim::Stepper& stepper = world_->stepper();
+  Judge judge;
+  judge.dt = world_->scene().timestep();
+  double t_release = 0;
+  stepper.SetIkUpdate([&](double dt) {
+    const double t = stepper.time();
+    catcher_->BeforeIk(t);
+    framework_->Update(dt);
+    catcher_->AfterIk(t);
+    const CatchPhase phase = catcher_->phase();
+    if (phase == CatchPhase::kReaching || phase == CatchPhase::kClosed) {
+      const ik::InteractionInfo info = framework_->Info(catcher_->proxy_id());
+      judge.palm_prev = judge.palm;
+      if (!info.contacts.empty()) judge.palm = info.contacts[0].p_W_palm;
+    }
+    if (phase == CatchPhase::kClosed) Close(&judge, t_release, &r);
+    if (catcher_->phase() == CatchPhase::kHolding && t > judge.t_caught) {
+      Hold(&judge, &r);
+    }
+  });
+  while (stepper.time() < kSettle_s - 1e-9) step(&stepper);
+  // the throw
+  r.object = thrower_.object_name(r.thrown.object);
+  t_release = thrower_.Launch(r.thrown);
+  const ik::BallisticPath truth = thrower_.PathOf(r.thrown, t_release);
+  const double t_target = t_release + r.thrown.flight_s;
+  r.speed_mps = glm::length(truth.VelocityAt(t_target));
+  sim::MujocoObject* object = world_->ObjectOfBody(r.thrown.body);
+  catcher_->BeginThrow(object, t_release);
+  catcher_->BeforeIk(t_release);
+  const double t_end = t_release + options.give_up_s;
+  for (int n = 0;; ++n) {
+    const double t = stepper.time();
+    if (n % kPathEverySteps == 0 && !object->carried() &&
+        t <= t_target + kMissTail_s) {
+      const ik::Vec3 p = object->Position();
+      r.path.push_back({t, p.x, p.y, p.z});
+    }
+    const CatchPhase phase = catcher_->phase();
+    if (phase == CatchPhase::kRefused || t > t_end + kHold_s) break;
+    if (phase == CatchPhase::kHolding &&
+        (t >= judge.t_caught + kHold_s || judge.hold_failed)) {
+      break;
+    }
+    if ((phase == CatchPhase::kMissed || phase == CatchPhase::kWatching) &&
+        t > t_target + kMissTail_s) {
+      break;
+    }
+    step(&stepper);
+  }
+  // the record
+  r.end_phase = CatchPhaseName(catcher_->phase());
+  r.attempted = catcher_->attempted();
+  r.aborted = catcher_->aborted();
+  r.held = r.caught && !judge.hold_failed &&
+           stepper.time() >= judge.t_caught + kHold_s - 1e-9;
+  if (r.caught) r.hold_err_mm_max = 1e3 * judge.hold_err_max_m;
+  if (r.attempted) {
+    const ik::InterceptPlan& plan = catcher_->plan();
+    r.reaction_ms = 1e3 * (catcher_->commit_time() - t_release);
+    r.catch_after_s = plan.schedule.t_catch - t_release;
+    r.grab_s = plan.grab_s;
+    r.arm = plan.arm;
+    r.primitive = plan.primitive;
+    r.margin_mm = 1e3 * plan.margin_m;
+  }
+  PredictionError(*catcher_, t_release, &r);
+  catcher_->EndThrow();
+  stepper.SetIkUpdate(nullptr);
+  return r;
+}
+
+}  // namespace objik::exp

@@ -1,0 +1,99 @@
+// One throw of `objik run catch`: the world reset, the throw, the catcher,
+// and the judge that decides from the simulator's ground truth whether the
+// closing hand caught the object (issue 6 §4-5). The catcher never sees
+// what the judge reads.
+#ifndef OBJIK_EXP_SRC_CATCH_TRIAL_H_
+#define OBJIK_EXP_SRC_CATCH_TRIAL_H_
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "catcher.h"
+#include "objik/ik/arm_ik.h"
+#include "objik/sim/throws.h"
+#include "objik/sim/world.h"
+
+namespace objik::exp {
+
+// A catch counts only within these at the closing (issue 6 §4).
+inline constexpr double kCatchTolerance_m = 0.020;   // DLR's 2 cm
+inline constexpr double kMaxRelativeSpeed_mps = 1.0;
+// Success: caught and held this long (CONTRACT.md success_rate).
+inline constexpr double kHold_s = 0.5;
+// prediction_err_mm_p95_at_300ms: observations of the first 300 ms.
+inline constexpr double kPredictionAfter_s = 0.3;
+// Rest before each launch, so the dynamic arm is settled [s].
+inline constexpr double kSettle_s = 0.1;
+// A throw not caught is followed this long past its target time [s].
+inline constexpr double kMissTail_s = 0.2;
+// Actual path samples kept for the plots, every this many steps.
+inline constexpr int kPathEverySteps = 5;
+
+// What happened in one throw (one CSV row).
+struct CatchTrialResult {
+  sim::Throw thrown;
+  std::string object;
+  double speed_mps = 0;         // object speed at its target time
+  bool attempted = false;       // the arm went for it
+  bool aborted = false;         // ... and gave up before the closing
+  bool closed = false;          // fingers closed (HasGrabbed on the proxy)
+  bool caught = false;          // within kCatchTolerance_m and speed
+  bool held = false;            // kept kHold_s after the catch
+  double reaction_ms = NAN;     // release to the GRAB's start
+  double catch_after_s = NAN;   // planned catch time after release
+  double grab_s = NAN;          // GRAB duration
+  int arm = -1;                 // 0 right, 1 left
+  int primitive = -1;
+  double margin_mm = NAN;       // corridor margin of the committed plan
+  double palm_err_mm = NAN;     // palm vs object contact at the closing
+  double rel_speed_mps = NAN;   // palm vs object velocity at the closing
+  double rel_speed_contact_mps = NAN;  // vs the contact point's velocity
+  double deflection_mm = NAN;   // object off its free flight at the closing
+                                // (it touched the hand or arm before)
+  double hold_err_mm_max = NAN;  // palm vs contact while holding
+  double pred_err_300ms_mm = NAN;  // catch point predicted after 300 ms
+  ik::BallisticPath fit300;        // the path fitted after 300 ms
+  bool has_fit300 = false;
+  std::string end_phase;
+  // actual object positions (t, x, y, z) every kPathEverySteps in flight
+  std::vector<std::array<double, 4>> path;
+};
+
+// Runs throws one after another on one world (reset before each).
+class CatchTrials {
+ public:
+  // Throws sim::SceneError when the scene has no thrown objects.
+  CatchTrials(sim::World* world, const sim::ThrowOptions& throws,
+              uint64_t seed, const CatcherOptions& catcher,
+              ik::IkMethod method);
+  ~CatchTrials();
+
+  // Runs the next throw; `step` advances the stepper once (the driver's
+  // sink->Step, which records the timing).
+  CatchTrialResult RunNext(const std::function<void(sim::Stepper*)>& step);
+
+  sim::Thrower& thrower() { return thrower_; }
+
+ private:
+  struct Judge;
+  void Close(Judge* judge, double t_release, CatchTrialResult* r);
+  void Hold(Judge* judge, CatchTrialResult* r);
+  // prediction_err_mm_p95_at_300ms of one throw (catch point or target).
+  void PredictionError(const Catcher& catcher, double t_release,
+                       CatchTrialResult* r) const;
+
+  sim::World* world_;
+  sim::Thrower thrower_;
+  CatcherOptions options_;
+  ik::IkMethod method_;
+  std::unique_ptr<ik::Framework> framework_;
+  std::unique_ptr<Catcher> catcher_;
+  uint64_t seed_;
+};
+
+}  // namespace objik::exp
+
+#endif  // OBJIK_EXP_SRC_CATCH_TRIAL_H_

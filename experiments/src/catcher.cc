@@ -1,0 +1,199 @@
+// The catcher (catcher.h).
+#include "catcher.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "objik/sim/errors.h"
+
+namespace objik::exp {
+
+const char* CatchPhaseName(CatchPhase phase) {
+  switch (phase) {
+    case CatchPhase::kIdle:
+      return "idle";
+    case CatchPhase::kWatching:
+      return "watching";
+    case CatchPhase::kReaching:
+      return "reaching";
+    case CatchPhase::kClosed:
+      return "closed";
+    case CatchPhase::kHolding:
+      return "holding";
+    case CatchPhase::kMissed:
+      return "missed";
+    case CatchPhase::kRefused:
+      return "refused";
+  }
+  return "?";
+}
+
+Catcher::Catcher(sim::World* world, ik::Framework* framework,
+                 const CatcherOptions& options)
+    : world_(world), framework_(framework), options_(options) {
+  if (world_->characters().empty()) {
+    throw sim::SceneError("scene '" + world_->scene().path() +
+                          "': the catcher needs a character");
+  }
+  character_ = world_->characters()[0].get();
+  ik::IdentifyOptions identify;
+  identify.hand_thickness =
+      world_->scene().Numeric("objik_hand_thickness", 0);
+  skeleton_ = ik::IdentifySkeleton(*character_, identify);
+  if (!skeleton_.ok) {
+    throw sim::SceneError("scene '" + world_->scene().path() +
+                          "': catcher skeleton not identified: " +
+                          skeleton_.reason);
+  }
+  for (ik::Arm arm : {ik::Arm::kRight, ik::Arm::kLeft}) {
+    rigs_[ik::ArmIndex(arm)] =
+        ik::BuildArmOutputRig(*character_, skeleton_, arm);
+  }
+  envelope_ = sim::ShoulderEnvelope(world_->scene());
+  log_.reserve(1024);
+}
+
+void Catcher::BeginThrow(sim::MujocoObject* object, double t_release) {
+  object_ = object;
+  t_release_ = t_release;
+  observer_ = std::make_unique<sim::ObjectObserver>(
+      &world_->scene(), object->Name(), options_.observer);
+  proxy_ = std::make_unique<ProxyObject>(object->Name() + "_proxy",
+                                         object->Primitives());
+  window_.Clear();
+  log_.clear();
+  fit_options_ = {};
+  fit_options_.model.dt = world_->scene().timestep();
+  fit_options_.inertia = sim::InertiaOf(world_->scene(), object->body());
+  // ω from the last two samples (ω changes along a tumbling flight)
+  const double period = options_.observer.rate_hz > 0
+                            ? 1.0 / options_.observer.rate_hz
+                            : world_->scene().timestep();
+  fit_options_.spin_window_s = 2.5 * period;
+  fit_ = {};
+  phase_ = CatchPhase::kWatching;
+  plan_ = {};
+  commit_t_ = -1;
+  last_decision_t_ = -1e9;
+  proxy_id_ = carry_id_ = -1;
+  aborted_ = false;
+}
+
+ik::InterceptJob Catcher::Job(double t_now) const {
+  ik::InterceptJob job;
+  job.fit = &fit_;
+  job.primitives = &object_->Primitives();
+  job.t_now = t_now;
+  job.options = options_.intercept;
+  const ik::BodyAxes axes = ik::CurrentBodyAxes(skeleton_, *character_);
+  for (int i = 0; i < 2; ++i) {
+    const ik::ArmOutputRig& rig = rigs_[i];
+    ik::InterceptArm& a = job.arms[i];
+    a.arm = i == 0 ? ik::Arm::kRight : ik::Arm::kLeft;
+    a.reach = envelope_.arms[i];
+    a.p_WS = character_->BonePosition(rig.bones.upper_arm);
+    a.p_W_palm =
+        ik::PalmPoint(rig, character_->BonePosition(rig.bones.hand),
+                      character_->BoneRotation(rig.bones.hand));
+    a.axes = axes;
+    a.upper_len = rig.bones.rig.upper_len;
+    a.hand_len = rig.bones.rig.hand_len;
+    a.hand_thickness = rig.bones.rig.hand_thickness;
+  }
+  return job;
+}
+
+void Catcher::BeforeIk(double t) {
+  if (phase_ == CatchPhase::kIdle || observer_ == nullptr) return;
+  const int arrived = observer_->Update(&window_);
+  // the window is a ring: copy what arrived into the log
+  for (int i = std::max(0, window_.size() - arrived); i < window_.size(); ++i) {
+    log_.push_back(window_[i]);
+  }
+  if (arrived > 0 && window_.size() >= options_.min_observations) {
+    fit_ = ik::Fit(window_, fit_options_);
+  }
+  const bool due = t - last_decision_t_ >= options_.decide_every_s - 1e-9;
+  if (phase_ == CatchPhase::kWatching && fit_.ok() && due) Decide(t);
+  if (phase_ == CatchPhase::kReaching && fit_.ok() && due) Recheck(t);
+  if (phase_ == CatchPhase::kWatching &&
+      t - t_release_ > options_.give_up_s) {
+    phase_ = CatchPhase::kRefused;
+  }
+  if (phase_ == CatchPhase::kReaching || phase_ == CatchPhase::kHolding) {
+    MoveProxy(t);
+  }
+}
+
+void Catcher::Decide(double t) {
+  last_decision_t_ = t;
+  const ik::ObservationWindow& w = window_;
+  if (w.newest().t - w[0].t < options_.min_span_s - 1e-9) return;
+  const ik::InterceptJob job = Job(t);
+  ik::InterceptPlan plan = job.Run();
+  if (!plan.ok()) return;
+  // the plan must hold with the prediction's uncertainty too
+  const double sigma =
+      fit_.PositionStdDev(plan.schedule.t_catch, options_.sigma_m);
+  if (plan.margin_m < options_.confidence_sigmas * sigma) return;
+  plan_ = plan;
+  commit_t_ = t;
+  MoveProxy(t);
+  // the framework advances a new interaction by dt in this frame's Update:
+  // one step more makes the fingers close at the catch time
+  const double dt = world_->scene().timestep();
+  const ik::Arm arm = job.arms[plan.arm].arm;
+  proxy_id_ = framework_->NewInteraction(character_, proxy_.get(),
+                                         plan.grab_s + dt, arm,
+                                         ik::Action::kGrab, plan.primitive);
+  phase_ = proxy_id_ >= 0 ? CatchPhase::kReaching : CatchPhase::kRefused;
+}
+
+void Catcher::Recheck(double t) {
+  last_decision_t_ = t;
+  if (t >= plan_.schedule.t_arm) return;  // the hand is committed now
+  const ik::InterceptJob job = Job(commit_t_);
+  const ik::InterceptPlan now = job.Evaluate(plan_.arm, plan_.schedule.t_catch);
+  if (now.margin_m < -options_.abort_margin_m) {
+    framework_->TerminateInteraction(proxy_id_);
+    aborted_ = true;
+    phase_ = CatchPhase::kMissed;
+  }
+}
+
+void Catcher::MoveProxy(double t) {
+  const double sigma = plan_.schedule.Sigma(t + options_.lead_s);
+  const ik::TrajectoryState s = fit_.Predict(sigma);
+  proxy_->SetPosition(s.p_WO);
+  proxy_->SetRotation(glm::normalize(s.q_WO));
+}
+
+void Catcher::AfterIk(double t) {
+  (void)t;
+  if (phase_ == CatchPhase::kReaching && framework_->HasGrabbed(proxy_id_)) {
+    phase_ = CatchPhase::kClosed;
+  }
+}
+
+void Catcher::TakeOver() {
+  if (phase_ != CatchPhase::kClosed) return;
+  const ik::Arm arm = plan_.arm == 0 ? ik::Arm::kRight : ik::Arm::kLeft;
+  carry_id_ = framework_->NewInteraction(character_, object_, 0.0, arm,
+                                         ik::Action::kCarry, plan_.primitive);
+  phase_ = carry_id_ >= 0 ? CatchPhase::kHolding : CatchPhase::kMissed;
+}
+
+void Catcher::LetGo() {
+  if (phase_ != CatchPhase::kClosed) return;
+  framework_->TerminateInteraction(proxy_id_);
+  phase_ = CatchPhase::kMissed;
+}
+
+void Catcher::EndThrow() {
+  if (carry_id_ >= 0) framework_->TerminateInteraction(carry_id_);
+  if (proxy_id_ >= 0) framework_->TerminateInteraction(proxy_id_);
+  phase_ = CatchPhase::kIdle;
+  observer_.reset();
+}
+
+}  // namespace objik::exp

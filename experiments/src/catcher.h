@@ -1,0 +1,159 @@
+// The catcher of `objik run catch` (issue 6 §4): watches a thrown object
+// only through an ObjectObserver, fits its flight, chooses the catch with
+// ik::InterceptJob, and drives the arm through the framework by GRABbing a
+// proxy object that it moves along the predicted path.
+//
+// Policy (catch-specific, beyond SPEC §8). The proxy carries the real
+// object's primitives; its pose is the predicted object pose at the virtual
+// time σ(t) of the committed ik::CatchSchedule. The GRAB's duration ends at
+// the catch time, so its arm phase (the first 80 %, SPEC §7) brings the
+// hand to the ready point, and its closing phase, in which the framework
+// recomputes on any change and the arm records have ended (so the hand
+// follows the proxy frame by frame), accelerates the hand along the path
+// until it moves with the object while the fingers close. Every new
+// observation refits the flight and moves the proxy: SPEC §8's rules do the
+// re-targeting. In dynamic mode the proxy runs `lead_s` ahead of the
+// schedule to cancel the joint tracking lag (2ζ/ω of the PD, a known
+// property of the catcher's own body).
+//
+// When the fingers have closed (HasGrabbed) the host judges the contact and
+// calls TakeOver() (a CARRY of the real object on the same arm, which calls
+// IKStartCarrying) or LetGo() (nothing attached). While holding, the proxy
+// rides the hand down to rest (the schedule's last ramp).
+#ifndef OBJIK_EXP_SRC_CATCHER_H_
+#define OBJIK_EXP_SRC_CATCHER_H_
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "objik/ik/arm_output.h"
+#include "objik/ik/framework.h"
+#include "objik/ik/intercept.h"
+#include "objik/ik/skeleton.h"
+#include "objik/ik/trajectory.h"
+#include "objik/sim/throws.h"
+#include "objik/sim/world.h"
+
+namespace objik::exp {
+
+// An object with the real object's primitives at a pose the catcher sets.
+class ProxyObject final : public ik::Object {
+ public:
+  ProxyObject(std::string name, std::vector<ik::Primitive> primitives)
+      : name_(std::move(name)), primitives_(std::move(primitives)) {}
+  std::string Name() const override { return name_; }
+  ik::Vec3 Position() const override { return p_WO_; }
+  ik::Quat Rotation() const override { return R_WO_; }
+  void SetPosition(const ik::Vec3& p_WO) override { p_WO_ = p_WO; }
+  void SetRotation(const ik::Quat& R_WO) override { R_WO_ = R_WO; }
+  const std::vector<ik::Primitive>& Primitives() const override {
+    return primitives_;
+  }
+
+ private:
+  std::string name_;
+  std::vector<ik::Primitive> primitives_;
+  ik::Vec3 p_WO_{0.0};
+  ik::Quat R_WO_{1, 0, 0, 0};
+};
+
+// How the catcher works.
+struct CatcherOptions {
+  sim::ObserverOptions observer;  // what it sees (CONTRACT.md --obs-*)
+  ik::InterceptOptions intercept;
+  // Position noise the catcher assumes (its sensor's spec) [m]: a plan must
+  // clear the corridor by confidence_sigmas × the predicted σ at t_catch.
+  double sigma_m = 0;
+  double confidence_sigmas = 2.5;
+  int min_observations = 3;  // before the first decision
+  double min_span_s = 0;     // observations must span this [s]
+  double decide_every_s = 0.01;  // decisions (and re-checks) at most this often
+  // A committed plan whose corridor is now this far outside is aborted [m].
+  double abort_margin_m = 0.03;
+  double lead_s = 0;         // proxy ahead of the schedule [s]
+  double give_up_s = 1.5;    // after release: stop watching [s]
+};
+
+// Where the catcher is in one throw.
+enum class CatchPhase {
+  kIdle,      // no throw
+  kWatching,  // observing, no attempt yet
+  kReaching,  // GRAB of the proxy running
+  kClosed,    // fingers closed; the host must TakeOver() or LetGo()
+  kHolding,   // CARRY of the real object
+  kMissed,    // let go at the closing, or aborted
+  kRefused,   // gave up watching: no feasible catch
+};
+
+// Returns "idle", "watching", ... (for notes).
+const char* CatchPhaseName(CatchPhase phase);
+
+// One catcher on character 0 of a world. Register BeforeIk / AfterIk
+// around the framework's Update in the stepper's IK hook.
+class Catcher {
+ public:
+  // Identifies the character (call with the world in its rest pose).
+  // Throws sim::SceneError when the skeleton cannot be identified.
+  Catcher(sim::World* world, ik::Framework* framework,
+          const CatcherOptions& options);
+
+  // Starts watching `object` released at t_release.
+  void BeginThrow(sim::MujocoObject* object, double t_release);
+  // Observes, decides and moves the proxy (before the framework's Update).
+  void BeforeIk(double t);
+  // Detects the closing (after the framework's Update): phase kClosed.
+  void AfterIk(double t);
+  // At kClosed: carries the real object (kHolding).
+  void TakeOver();
+  // At kClosed: attaches nothing (kMissed).
+  void LetGo();
+  // Ends every interaction of this throw (the object is handed back).
+  void EndThrow();
+
+  CatchPhase phase() const { return phase_; }
+  bool attempted() const { return proxy_id_ >= 0; }
+  bool aborted() const { return aborted_; }
+  const ik::InterceptPlan& plan() const { return plan_; }
+  double commit_time() const { return commit_t_; }
+  int proxy_id() const { return proxy_id_; }
+  int carry_id() const { return carry_id_; }
+  const ProxyObject* proxy() const { return proxy_.get(); }
+  // Every observation delivered this throw, in order.
+  const std::vector<ik::Observation>& observations() const { return log_; }
+  // The fit options the catcher uses for this throw's object.
+  const ik::FitOptions& fit_options() const { return fit_options_; }
+
+ private:
+  void Decide(double t);
+  void Recheck(double t);
+  void MoveProxy(double t);
+  ik::InterceptJob Job(double t_now) const;
+
+  sim::World* world_;
+  ik::Framework* framework_;
+  CatcherOptions options_;
+  ik::Character* character_;
+  ik::Skeleton skeleton_;
+  ik::ArmOutputRig rigs_[2];
+  sim::ReachEnvelope envelope_;
+  std::unique_ptr<sim::ObjectObserver> observer_;
+  std::unique_ptr<ProxyObject> proxy_;
+  sim::MujocoObject* object_ = nullptr;
+  ik::ObservationWindow window_{256};
+  std::vector<ik::Observation> log_;
+  ik::FitOptions fit_options_;
+  ik::TrajectoryFit fit_;
+  CatchPhase phase_ = CatchPhase::kIdle;
+  ik::InterceptPlan plan_;
+  double t_release_ = 0;
+  double commit_t_ = -1;
+  double last_decision_t_ = -1e9;
+  int proxy_id_ = -1;
+  int carry_id_ = -1;
+  bool aborted_ = false;
+};
+
+}  // namespace objik::exp
+
+#endif  // OBJIK_EXP_SRC_CATCHER_H_

@@ -1,0 +1,148 @@
+// Interception choice for catching (SPEC §9; issue 6 §4), engine-free.
+//
+// Given a fitted flight (trajectory.h) and the two arms (reach sphere, palm
+// now, grasp geometry), InterceptJob picks where and when to catch: a time
+// t_c on the predicted path and an arm such that
+//   * the whole catch corridor lies inside that arm's reach sphere and in
+//     front of the body: the ready point where the hand waits, the catch
+//     point, and the ride-down after it (see CatchSchedule);
+//   * the GRAB can make it: t_c − now >= MinGrabDuration(ready − palm) and
+//     the hand's acceleration along the corridor stays within a human bound;
+//   * the primitive's grip (GraspJob at the predicted pose at t_c) has the
+//     palm facing the incoming object (the hand's approach side).
+// No feasible candidate = refuse the throw (no attempt).
+//
+// Why a corridor and not a point: a catch counts only when the hand moves
+// with the object (relative speed < 1 m/s, issue 6 §4), so the hand waits
+// on the path ahead of the object, accelerates along it so that it matches
+// the object's velocity at t_c (when the fingers close), then rides the
+// object down to rest. The hand's place on the path is the object's
+// predicted place at a virtual time σ(t) (CatchSchedule).
+#ifndef OBJIK_IK_INTERCEPT_H_
+#define OBJIK_IK_INTERCEPT_H_
+
+#include <array>
+#include <vector>
+
+#include "objik/ik/body_axes.h"
+#include "objik/ik/primitive.h"
+#include "objik/ik/trajectory.h"
+#include "objik/ik/types.h"
+
+namespace objik::ik {
+
+// Peak palm speed of a fast human reach [m/s] (catching reaches reach
+// 3-5 m/s; we take the middle).
+inline constexpr double kCatchPeakSpeed_mps = 6.0;
+// Shortest GRAB the catcher starts [s] (human reaction-to-contact minimum).
+inline constexpr double kMinCatchGrab_s = 0.2;
+// Palm path length over the straight distance (the pull-in of SPEC §7).
+inline constexpr double kReachPathFactor = 1.25;
+// Peak speed over mean speed of a minimum-jerk profile (15/8).
+inline constexpr double kMinimumJerkPeakRatio = 1.875;
+// Peak of a smoothstep ramp's derivative over its mean (3/2).
+inline constexpr double kSmoothstepPeakRatio = 1.5;
+
+// The virtual time σ(t) the hand follows along the predicted path: the
+// hand (its contact point) is where the object will be at σ(t).
+//   t <= t_arm:          σ = sigma_ready (the hand waits at the ready point)
+//   t_arm .. t_catch:    σ' rises 0 → 1 (smoothstep), σ(t_catch) = t_catch
+//   t_catch .. t_stop:   σ' falls 1 → 0 (smoothstep): ride-down
+//   t >= t_stop:         σ = sigma_stop
+// A smoothstep ramp has mean ½, so sigma_ready = t_catch − ½ (t_catch −
+// t_arm) and sigma_stop = t_catch + ½ (t_stop − t_catch).
+struct CatchSchedule {
+  double t_arm = 0;    // the hand has arrived at the ready point [s]
+  double t_catch = 0;  // hand and object meet, equal velocities [s]
+  double t_stop = 0;   // the hand is at rest again [s]
+
+  // σ(t) [s]; `rate` (σ') and `accel` (σ'' [1/s]) when not null.
+  double Sigma(double t, double* rate = nullptr, double* accel = nullptr) const;
+  double sigma_ready() const { return t_catch - 0.5 * (t_catch - t_arm); }
+  double sigma_stop() const { return t_catch + 0.5 * (t_stop - t_catch); }
+};
+
+// Shortest GRAB [s] that carries the palm `distance_m` (straight line) to a
+// point: the arm phase (kArmEndFraction of the GRAB, SPEC §7) follows a
+// minimum-jerk profile along a path kReachPathFactor longer, whose peak
+// speed may not exceed `peak_speed_mps`; at least `min_s`.
+double MinGrabDuration(double distance_m,
+                       double peak_speed_mps = kCatchPeakSpeed_mps,
+                       double min_s = kMinCatchGrab_s);
+
+// One arm as the interception sees it (world frame).
+struct InterceptArm {
+  Arm arm = Arm::kRight;      // kRight or kLeft
+  Sphere reach;               // reach envelope of this arm (shoulder centre)
+  Vec3 p_WS{0.0};             // shoulder (upper arm origin) [m]
+  Vec3 p_W_palm{0.0};         // palm point now [m]
+  BodyAxes axes;              // body axes now
+  double upper_len = 0;       // [m] > 0 (GraspJob)
+  double hand_len = 0;        // [m] > 0
+  double hand_thickness = 0;  // [m] >= 0
+};
+
+// Tuning of the interception choice.
+struct InterceptOptions {
+  double peak_speed_mps = kCatchPeakSpeed_mps;  // MinGrabDuration
+  double min_grab_s = kMinCatchGrab_s;          // MinGrabDuration
+  double max_accel_mps2 = 200;  // hand acceleration along the corridor
+  double stop_accel_mps2 = 80;  // mean deceleration of the ride-down
+  double min_stop_s = 0.08;     // shortest ride-down [s]
+  double margin_m = 0.01;       // corridor this far inside the sphere
+  double min_forward_m = 0.10;  // corridor this far in front of the shoulder
+  double min_approach_cos = -0.3;  // cos(palm normal, −incoming direction)
+  double step_s = 0.01;         // spacing of the candidate catch times [s]
+  double horizon_s = 1.5;       // candidates up to now + horizon [s]
+  double corridor_step_s = 0.01;  // corridor sampling in σ [s]
+};
+
+// Why a plan has no catch.
+enum class InterceptStatus {
+  kOk,
+  kNoFeasiblePoint,  // no time/arm/grip satisfies every condition
+  kInvalidInput,     // bad fit, arms or options (Validate)
+};
+
+// One evaluated (arm, catch time) pair.
+struct InterceptPlan {
+  InterceptStatus status = InterceptStatus::kNoFeasiblePoint;
+  int arm = -1;          // index into InterceptJob::arms
+  int primitive = 0;     // primitive index of the grip
+  CatchSchedule schedule;
+  double grab_s = 0;     // GRAB duration = t_catch − t_now [s]
+  Vec3 p_WO_catch{0.0};  // object at t_catch [m]
+  Vec3 v_WO_catch{0.0};  // object velocity at t_catch [m/s]
+  Vec3 p_WC_catch{0.0};  // contact point at t_catch [m]
+  double margin_m = -1;  // smallest corridor clearance (>= 0 feasible) [m]
+  double approach_cos = -1;  // palm normal vs incoming direction
+  double time_slack_s = -1;  // grab_s − MinGrabDuration [s]
+  double peak_accel_mps2 = 0;  // along the corridor's ramp
+
+  // True when every condition holds (margin, time, acceleration, grip).
+  bool ok() const { return status == InterceptStatus::kOk; }
+};
+
+// Chooses the catch (see the file comment).
+struct InterceptJob {
+  const TrajectoryFit* fit = nullptr;  // ok() fit of the flight, not owned
+  const std::vector<Primitive>* primitives = nullptr;  // object's, not owned
+  std::array<InterceptArm, 2> arms;  // right, left
+  int arm_count = 2;                 // 1 = only arms[0]
+  double t_now = 0;                  // [s]
+  InterceptOptions options;
+
+  // Non-null fit with ok(), at least one primitive, 1 <= arm_count <= 2,
+  // positive lengths and radii, positive steps.
+  bool Validate() const;
+  // The best feasible candidate over every arm and catch time (largest
+  // corridor margin); kNoFeasiblePoint with the least bad one otherwise.
+  InterceptPlan Run() const;
+  // Evaluates one arm at one catch time (the committed plan, re-checked
+  // as the fit sharpens). `status` is kOk when every condition holds.
+  InterceptPlan Evaluate(int arm, double t_catch) const;
+};
+
+}  // namespace objik::ik
+
+#endif  // OBJIK_IK_INTERCEPT_H_

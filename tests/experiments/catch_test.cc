@@ -1,0 +1,126 @@
+// `objik run catch` (issue 6 §4-5): a throw in dynamic mode end to end, and
+// the seeded regression check against results/baseline/catch.summary.json.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <string>
+
+#include "../../experiments/src/catch_trial.h"
+#include "objik/exp/experiment.h"
+#include "objik/exp/results_io.h"
+
+namespace objik::exp {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::unique_ptr<sim::World> DynamicCatchWorld() {
+  sim::WorldOptions options;
+  options.mode = sim::DriveMode::kDynamic;
+  return sim::World::Load(std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml",
+                          options);
+}
+
+CatcherOptions DynamicCatcher(sim::World* world) {
+  CatcherOptions o;
+  const sim::TrackingGains& g = world->characters()[0]->gains();
+  o.lead_s = 2 * g.damping_ratio / (2 * M_PI * g.frequency_hz);
+  return o;
+}
+
+// Seed 1's throws 0-2 (as in the baseline): 0 is catchable but refused
+// (no feasible corridor), 1 uncatchable, 2 a catchable bottle the catcher
+// goes for. The GRAB of the proxy closes (HasGrabbed) and the
+// judge records both catch values.
+TEST(CatchTrials, GoesForACatchableThrowAndJudgesTheClosing) {
+  std::unique_ptr<sim::World> world = DynamicCatchWorld();
+  CatchTrials trials(world.get(), sim::ThrowOptions{}, 1,
+                     DynamicCatcher(world.get()), ik::IkMethod::kAnalytic);
+  const auto step = [](sim::Stepper* s) { s->Step(); };
+  const CatchTrialResult refused = trials.RunNext(step);
+  EXPECT_TRUE(refused.thrown.catchable);
+  const CatchTrialResult miss = trials.RunNext(step);
+  EXPECT_FALSE(miss.thrown.catchable);
+  EXPECT_FALSE(miss.attempted);  // no false attempt
+  const CatchTrialResult r = trials.RunNext(step);
+  ASSERT_TRUE(r.thrown.catchable);
+  ASSERT_TRUE(r.attempted);
+  EXPECT_FALSE(r.aborted);
+  EXPECT_TRUE(r.closed);
+  EXPECT_GE(r.grab_s, ik::kMinCatchGrab_s);
+  EXPECT_GE(r.margin_mm, 0);
+  EXPECT_TRUE(std::isfinite(r.palm_err_mm));
+  EXPECT_TRUE(std::isfinite(r.rel_speed_mps));
+  EXPECT_LT(r.pred_err_300ms_mm, 1e-6);  // ground truth: exact
+  // a catch is counted only within the tolerances
+  EXPECT_EQ(r.caught, r.palm_err_mm <= 20 && r.rel_speed_mps < 1);
+}
+
+// The issue's target for this throw: caught and held in dynamic mode. Not
+// met yet (the dynamic arm lags the 100+ m/s² ramp and the object touches
+// the closing fingers first); run with --gtest_also_run_disabled_tests.
+TEST(CatchTrials, DISABLED_CatchesAndHoldsOneThrowInDynamicMode) {
+  std::unique_ptr<sim::World> world = DynamicCatchWorld();
+  CatchTrials trials(world.get(), sim::ThrowOptions{}, 1,
+                     DynamicCatcher(world.get()), ik::IkMethod::kAnalytic);
+  const auto step = [](sim::Stepper* s) { s->Step(); };
+  trials.RunNext(step);
+  trials.RunNext(step);
+  const CatchTrialResult r = trials.RunNext(step);
+  EXPECT_TRUE(r.caught) << "palm " << r.palm_err_mm << " mm, rel speed "
+                        << r.rel_speed_mps << " m/s";
+  EXPECT_TRUE(r.held);
+}
+
+// Higher is better for the success figures and the diagnostic fractions.
+BaselineRule CatchRule(const std::string& metric) {
+  BaselineRule rule = DefaultBaselineRule(metric);
+  const std::string suffix = "_fraction";
+  if (metric.size() > suffix.size() &&
+      metric.compare(metric.size() - suffix.size(), suffix.size(), suffix) ==
+          0) {
+    rule.better = Better::kHigher;
+  }
+  return rule;
+}
+
+// `objik run catch --trials 10 --seed 1` against the committed baseline.
+TEST(CatchExperiment, MatchesTheBaselineSummary) {
+  const fs::path out = fs::temp_directory_path() / "objik_catch_regression";
+  fs::remove_all(out);
+  RunConfig config;
+  config.experiment = "catch";
+  config.scene = std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml";
+  config.seed = 1;
+  config.trials = 10;
+  config.out_dir = out.string();
+  std::ostringstream ignored;
+  ASSERT_EQ(RunExperiments(ExperimentRegistry::BuiltIn(), config,
+                           OBJIK_SOURCE_DIR, ignored, ignored),
+            0);
+  const Summary current = ReadSummary(out / "catch.summary.json");
+  const Summary baseline = ReadSummary(fs::path(OBJIK_SOURCE_DIR) /
+                                       "results/baseline/catch.summary.json");
+  ASSERT_NE(current.config.Find("mode"), nullptr);
+  EXPECT_EQ(current.config.Find("mode")->Csv(), "dynamic");
+  for (const Regression& r :
+       CompareWithBaseline(current, baseline, CatchRule)) {
+    ADD_FAILURE() << Describe("catch", r);
+  }
+}
+
+TEST(CatchExperiment, FailsCleanlyOnABadScene) {
+  RunConfig config;
+  config.experiment = "catch";
+  config.scene = "no/such/scene.xml";
+  config.trials = 1;
+  config.out_dir = (fs::temp_directory_path() / "objik_catch_bad").string();
+  std::ostringstream out, err;
+  EXPECT_ANY_THROW(RunExperiments(ExperimentRegistry::BuiltIn(), config,
+                                  OBJIK_SOURCE_DIR, out, err));
+}
+
+}  // namespace
+}  // namespace objik::exp

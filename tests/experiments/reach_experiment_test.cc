@@ -1,0 +1,67 @@
+// `objik run reach` (issue 5 §1): a smoke run reports every CONTRACT.md
+// metric, the same seed gives the same CSV bytes, and a bad scene fails
+// with one line.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "ik_experiment_testing.h"
+
+namespace objik::exp {
+namespace {
+
+using testing::FreshDir;
+using testing::Objik;
+using testing::ReadText;
+using testing::RunSmall;
+
+TEST(ReachExperiment, ASmokeRunReportsEveryContractMetric) {
+  const std::string out = FreshDir("reach_smoke");
+  const Summary summary = RunSmall("reach", 7, 3, out);
+  for (const char* key :
+       {"trials", "reachable", "grabbed_fraction", "palm_err_mm_p50",
+        "palm_err_mm_p95", "wrist_err_mm_p95", "axis_err_deg_p95",
+        "wrist_comfort_dev_deg_p50", "self_collision_fraction",
+        "joint_limit_violation_fraction",
+        "unreachable_fingers_open_fraction", "time_to_grab_ms_p50",
+        "solve_ns_p50", "step_us_p50", "physics_us_p50", "ik_us_p50"}) {
+    EXPECT_NE(summary.metrics.Find(key), nullptr) << key;
+  }
+  EXPECT_EQ(*summary.metrics.Find("trials"), 7);
+  // one trial in six is placed out of reach, and its fingers stay open
+  EXPECT_EQ(*summary.metrics.Find("unreachable_fingers_open_fraction"), 1);
+  EXPECT_GT(*summary.metrics.Find("grabbed_fraction"), 0.5);
+  EXPECT_TRUE(std::filesystem::exists(out + "/reach.csv"));
+}
+
+TEST(ReachExperiment, TheSameSeedGivesTheSameCsvBytes) {
+  const std::string a = FreshDir("reach_seed_a"), b = FreshDir("reach_seed_b");
+  RunSmall("reach", 4, 5, a);
+  RunSmall("reach", 4, 5, b);
+  EXPECT_EQ(ReadText(a + "/reach.csv"), ReadText(b + "/reach.csv"));
+  const std::string c = FreshDir("reach_seed_c");
+  RunSmall("reach", 4, 6, c);
+  EXPECT_NE(ReadText(a + "/reach.csv"), ReadText(c + "/reach.csv"));
+}
+
+TEST(ReachExperiment, RunsInDynamicModeAndWithAnotherSolver) {
+  const Summary dynamic =
+      RunSmall("reach", 3, 1, FreshDir("reach_dynamic"), "dynamic");
+  EXPECT_EQ(dynamic.config.Find("mode")->Csv(), "dynamic");
+  const testing::Result r =
+      Objik({"run", "reach", "--trials", "2", "--method", "ccd", "--out",
+             FreshDir("reach_ccd")});
+  EXPECT_EQ(r.code, 0) << r.err;
+}
+
+TEST(ReachExperiment, ABadScenePathFailsWithOneLineNamingIt) {
+  const testing::Result r =
+      Objik({"run", "reach", "--scene", "/no/such/reach.xml", "--out",
+             FreshDir("reach_bad")});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_TRUE(testing::OneLine(r.err)) << r.err;
+  EXPECT_NE(r.err.find("/no/such/reach.xml"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace objik::exp

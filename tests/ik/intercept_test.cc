@@ -1,0 +1,184 @@
+// The interception choice (intercept.h): inside reach, feasible time,
+// refusal of uncatchable throws, and the catch schedule.
+#include "objik/ik/intercept.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+
+#include "objik/ik/reach_motion.h"
+
+namespace objik::ik {
+namespace {
+
+// A right arm at the origin's shoulder (0, -0.2, 1.43), body facing +x
+// (SPEC §3 axes: right = -y, up = +z, forward = +x), palm hanging below.
+InterceptArm RightArm() {
+  InterceptArm a;
+  a.arm = Arm::kRight;
+  a.p_WS = Vec3(0, -0.2, 1.43);
+  a.reach = {a.p_WS, 0.67};
+  a.p_W_palm = Vec3(0.05, -0.22, 0.80);
+  a.axes.right = Vec3(0, -1, 0);
+  a.axes.up = Vec3(0, 0, 1);
+  a.axes.forward = Vec3(1, 0, 0);
+  a.upper_len = 0.3255;
+  a.hand_len = 0.189;
+  a.hand_thickness = 0.03;
+  return a;
+}
+
+std::vector<Primitive> Ball() {
+  Primitive p;
+  p.type = PrimitiveType::kSphere;
+  p.size = {0.037, 0, 0};
+  return {p};
+}
+
+// A noise-free fit of the drag-free flight through `p_target` at time
+// `flight_s` from `p_release` (released at t = 0), observed for 0.1 s.
+TrajectoryFit FlightThrough(const Vec3& p_release, const Vec3& p_target,
+                            double flight_s) {
+  BallisticPath path;
+  path.p0_W = p_release;
+  const Vec3 g = path.model.g_W;
+  const double dt = path.model.dt;
+  path.v0_W = (p_target - p_release - 0.5 * flight_s * (flight_s + dt) * g) /
+              flight_s;
+  ObservationWindow window(64);
+  for (int n = 0; n <= 50; ++n) {
+    Observation o;
+    o.t = n * dt;
+    o.p_WO = path.PositionAt(o.t);
+    o.has_orientation = false;
+    window.Push(o);
+  }
+  FitOptions options;
+  options.fit_orientation = false;
+  return Fit(window, options);
+}
+
+InterceptJob JobFor(const TrajectoryFit* fit, const std::vector<Primitive>* p) {
+  InterceptJob job;
+  job.fit = fit;
+  job.primitives = p;
+  job.arms[0] = RightArm();
+  job.arm_count = 1;
+  job.t_now = 0.1;
+  return job;
+}
+
+TEST(CatchSchedule, MatchesTheObjectAtTheCatchAndRestsAtBothEnds) {
+  CatchSchedule s{0.5, 0.6, 0.7};
+  double rate = -1, accel = -1;
+  EXPECT_DOUBLE_EQ(s.Sigma(0.4, &rate), s.sigma_ready());
+  EXPECT_DOUBLE_EQ(rate, 0);
+  EXPECT_NEAR(s.Sigma(0.6, &rate, &accel), 0.6, 1e-12);
+  EXPECT_NEAR(rate, 1, 1e-12);
+  EXPECT_NEAR(accel, 0, 1e-12);
+  EXPECT_NEAR(s.Sigma(0.7 - 1e-12, &rate), s.sigma_stop(), 1e-9);
+  EXPECT_NEAR(rate, 0, 1e-9);
+  // σ is continuous and never runs ahead of the object after the catch
+  double prev = s.Sigma(0.45);
+  for (double t = 0.45; t < 0.75; t += 1e-4) {
+    const double now = s.Sigma(t);
+    EXPECT_GE(now, prev - 1e-12);
+    EXPECT_LT(now - prev, 1.1e-4);
+    prev = now;
+  }
+}
+
+TEST(MinGrabDuration, GrowsWithDistanceAboveTheMinimum) {
+  EXPECT_DOUBLE_EQ(MinGrabDuration(0.0), kMinCatchGrab_s);
+  EXPECT_GT(MinGrabDuration(1.0), MinGrabDuration(0.6));
+  EXPECT_NEAR(MinGrabDuration(1.0, 6.0, 0.0),
+              1.875 * 1.25 / 6.0 / kArmEndFraction, 1e-12);
+}
+
+TEST(InterceptJob, ChoosesAFeasiblePointInsideReach) {
+  // a slow lob from 2.2 m, through the middle of the right arm's sphere
+  const TrajectoryFit fit =
+      FlightThrough(Vec3(2.2, -0.2, 1.6), Vec3(0.35, -0.2, 1.35), 1.1);
+  ASSERT_TRUE(fit.ok());
+  const std::vector<Primitive> ball = Ball();
+  InterceptJob job = JobFor(&fit, &ball);
+  // the sphere grip of SPEC §4 takes a ball from above: any side here
+  // (the approach condition has its own test)
+  job.options.min_approach_cos = -1;
+  ASSERT_TRUE(job.Validate());
+  const InterceptPlan plan = job.Run();
+  ASSERT_TRUE(plan.ok()) << "margin " << plan.margin_m << " slack "
+                         << plan.time_slack_s << " accel "
+                         << plan.peak_accel_mps2 << " cos "
+                         << plan.approach_cos << " t "
+                         << plan.schedule.t_catch;
+  EXPECT_EQ(plan.arm, 0);
+  const InterceptArm& a = job.arms[0];
+  EXPECT_LE(glm::length(plan.p_WO_catch - a.reach.centre_W),
+            a.reach.radius - job.options.margin_m);
+  EXPECT_LE(glm::length(plan.p_WC_catch - a.reach.centre_W), a.reach.radius);
+  EXPECT_GE(plan.margin_m, 0);
+  EXPECT_GE(plan.time_slack_s, 0);
+  EXPECT_LE(plan.peak_accel_mps2, job.options.max_accel_mps2);
+  EXPECT_GE(plan.approach_cos, job.options.min_approach_cos);
+  // the time is one the arm can make: the GRAB covers the reach to the
+  // ready point, and the catch is where the fit says the object will be
+  EXPECT_NEAR(plan.grab_s, plan.schedule.t_catch - job.t_now, 1e-12);
+  const Vec3 ready = fit.path.PositionAt(plan.schedule.sigma_ready());
+  EXPECT_GE(plan.grab_s, MinGrabDuration(glm::length(ready - a.p_W_palm)));
+  EXPECT_LT(glm::length(plan.p_WO_catch -
+                        fit.path.PositionAt(plan.schedule.t_catch)),
+            1e-12);
+}
+
+TEST(InterceptJob, RefusesAThrowThatMissesTheEnvelope) {
+  // passes 0.3 m beside the right sphere's surface
+  const TrajectoryFit fit =
+      FlightThrough(Vec3(3, -1.2, 1.5), Vec3(0.3, -1.17, 1.4), 0.9);
+  const std::vector<Primitive> ball = Ball();
+  const InterceptPlan plan = JobFor(&fit, &ball).Run();
+  EXPECT_EQ(plan.status, InterceptStatus::kNoFeasiblePoint);
+  EXPECT_LT(plan.margin_m, 0);
+}
+
+TEST(InterceptJob, RefusesACatchTheArmCannotMakeInTime) {
+  // inside reach, but the object arrives before any GRAB could
+  const TrajectoryFit fit =
+      FlightThrough(Vec3(2.2, -0.2, 1.6), Vec3(0.35, -0.2, 1.35), 1.1);
+  const std::vector<Primitive> ball = Ball();
+  InterceptJob job = JobFor(&fit, &ball);
+  job.t_now = 1.0;  // 0.1 s before the object is there
+  job.options.horizon_s = 0.15;
+  const InterceptPlan plan = job.Run();
+  EXPECT_FALSE(plan.ok());
+  const InterceptPlan late = job.Evaluate(0, 1.1);
+  EXPECT_FALSE(late.ok());
+  EXPECT_LT(late.time_slack_s, 0);
+}
+
+TEST(InterceptJob, RefusesAGripWhoseBackOfHandFacesTheIncomingObject) {
+  // the lob falls steeply onto the sphere grip's back of the hand (SPEC §4
+  // takes a ball from above): feasible in space and time, not by the grip
+  const TrajectoryFit fit =
+      FlightThrough(Vec3(2.2, -0.2, 1.6), Vec3(0.35, -0.2, 1.35), 1.1);
+  const std::vector<Primitive> ball = Ball();
+  const InterceptPlan plan = JobFor(&fit, &ball).Run();
+  EXPECT_FALSE(plan.ok());
+  EXPECT_GE(plan.margin_m, 0);
+  EXPECT_GE(plan.time_slack_s, 0);
+  EXPECT_LT(plan.approach_cos, InterceptOptions().min_approach_cos);
+}
+
+TEST(InterceptJob, RejectsInvalidInput) {
+  InterceptJob job;
+  EXPECT_FALSE(job.Validate());
+  EXPECT_EQ(job.Run().status, InterceptStatus::kInvalidInput);
+  const TrajectoryFit fit =
+      FlightThrough(Vec3(2.2, -0.2, 1.6), Vec3(0.35, -0.2, 1.35), 1.1);
+  const std::vector<Primitive> none;
+  EXPECT_FALSE(JobFor(&fit, &none).Validate());
+}
+
+}  // namespace
+}  // namespace objik::ik
