@@ -128,12 +128,33 @@ void StepBoth(const Context& ctx, Interaction* in,
   StepHold(ctx, in, &l, now_l, false);
 }
 
+// Re-glues the contact frame to where the hand actually holds the object now
+// (palm point and hand axes in the object frame), so the placement of CARRY
+// continues from the grip as it is: the fingers closed on the object with
+// the palm a few mm off the planned contact, and gluing the planned contact
+// onto the palm would make the object jump by that much.
+void GlueToHand(const Interaction& in, const Sensed& st, ArmSolver* s) {
+  Vec3 p_WW, palm;
+  Quat R_WH;
+  HandNow(in, *s, &p_WW, &R_WH, &palm);
+  const ArmRig& a = s->rig->bones.rig;
+  const Quat R_OW = glm::conjugate(st.R_WO);
+  s->glue.p_OC = R_OW * (palm - st.p_WO);
+  s->glue.long_O = R_OW * (R_WH * a.hand_long_H);
+  s->glue.back_O = R_OW * (R_WH * a.hand_back_H);
+}
+
 }  // namespace
 
 void EnterAction(Interaction* in, Action action,
                  const std::vector<Sensed>& st) {
   const Character& c = *in->ch->character;
   ArmSolver& s = in->arms[0];
+  if (action == Action::kCarry || action == Action::kCarrySteady) {
+    for (size_t i = 0; i < in->arms.size() && i < st.size(); ++i) {
+      if (in->arms[i].fingers_shut) GlueToHand(*in, st[i], &in->arms[i]);
+    }
+  }
   if (action == Action::kCarrySteady) {
     in->R_WO_steady0 = st[0].R_WO;
     in->up0 = UpNow(*in);
