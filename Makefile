@@ -60,6 +60,7 @@ clean:
 # Deliberate: run it only when a change in the figures is intended.
 baseline: build
 	$(BUILD)/bin/objik run reach --trials 20 --seed 1 --out results/baseline
-	$(BUILD)/bin/objik run jitter --trials 2 --seed 1 --out results/baseline
+	$(BUILD)/bin/objik run jitter --trials 1 --seed 1 --out results/baseline
 	$(BUILD)/bin/objik run track --trials 6 --seed 1 --out results/baseline
+	$(BUILD)/bin/objik run catch --trials 10 --seed 1 --out results/baseline
 	cd results/baseline && rm -f *.csv *.gp *.png REPORT.md

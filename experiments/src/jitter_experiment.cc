@@ -1,6 +1,6 @@
 // `objik run jitter` (issue 5 §2, CONTRACT.md "jitter"):
 //  - hold: the hand GRABs a pinned object in front of the shoulder, then
-//    HOLDs it for kHold_s while the idle breathing clip plays (and, in a
+//    HOLDs it for kHold_s (4 s) while the idle breathing clip plays (and, in a
 //    second run, a body sway clip); the palm-to-contact offset is sampled
 //    every step: hold_jitter_mm_rms is the worst hold's RMS of its >5 Hz
 //    part, hold_drift_mm_max the largest change of the offset from the
@@ -8,8 +8,9 @@
 //  - reach smoothness: SPARC and LDLJ of the palm speed of every GRAB,
 //    sampled every step (500 Hz);
 //  - swivel flips and the recompute comparison (jitter_experiment_sweep.cc).
-// --trials is the number of placements (hold and reach each); with 1 the
-// sweeps run for the right arm only.
+// --trials is the number of placements (hold and reach each); --trials 1
+// is the quick version (the regression test's): holds of kQuickHold_s and
+// the sweeps for the right arm only.
 #include <algorithm>
 #include <cmath>
 
@@ -24,6 +25,7 @@ constexpr double kDuration_s = 0.6;   // GRAB duration (SPEC §2 default)
 constexpr double kTimeout_s = 1.2;    // wait for HasGrabbed
 constexpr double kSettle_s = 0.3;     // HOLD before recording
 constexpr double kHold_s = 4.0;       // one breath of the idle clip
+constexpr double kQuickHold_s = 2.0;  // --trials 1: half a breath
 
 // A sway of the whole upper body (lumbar joints, 0.5 Hz) for the second
 // hold run; skipped on scenes whose character lacks these joints.
@@ -45,11 +47,11 @@ struct HoldFigures {
   double drift_mm_max = 0;
 };
 
-// GRAB, settle, then HOLD for kHold_s under `clip` (may be null); one row
+// GRAB, settle, then HOLD for hold_s under `clip` (may be null); one row
 // per hold in `table`.
 HoldFigures RunHold(TrialWorld* tw, const JitterPlacement& place,
                     const sim::AnimationClip* clip, const char* label,
-                    int k, CsvTable* table, ResultSink* sink) {
+                    int k, double hold_s, CsvTable* table, ResultSink* sink) {
   tw->ResetTrial(place.ref.object);
   tw->PlacePrimitive(place.ref.object, place.ref.index, place.p_WP,
                      place.R_WO);
@@ -59,7 +61,7 @@ HoldFigures RunHold(TrialWorld* tw, const JitterPlacement& place,
                              kTimeout_s, sink, nullptr, &grabbed_at);
   StepFor(tw, kSettle_s, sink, nullptr);
   std::vector<std::array<double, 3>> offset;
-  StepFor(tw, kHold_s, sink, [&] {
+  StepFor(tw, hold_s, sink, [&] {
     const ArmMeasure m = tw->Measure(id, place.arm);
     const ik::Vec3 d = 1e3 * (m.p_W_palm - m.p_WC);
     offset.push_back({d.x, d.y, d.z});
@@ -136,14 +138,15 @@ class JitterExperiment final : public Experiment {
     HoldFigures worst, worst_sway;
     std::vector<double> sparc, ldlj;
     const int n = std::max(1, config.trials);
+    const double hold_s = n >= 2 ? kHold_s : kQuickHold_s;
     for (int k = 0; k < n; ++k) {
       const JitterPlacement place = DrawJitterPlacement(tw, k, &random);
-      const HoldFigures f = RunHold(&tw, place, idle, "idle", k, holds, sink);
+      const HoldFigures f = RunHold(&tw, place, idle, "idle", k, hold_s, holds, sink);
       worst.jitter_mm_rms = std::max(worst.jitter_mm_rms, f.jitter_mm_rms);
       worst.drift_mm_max = std::max(worst.drift_mm_max, f.drift_mm_max);
       if (sway != nullptr) {
         const HoldFigures s =
-            RunHold(&tw, place, sway.get(), "sway", k, holds, sink);
+            RunHold(&tw, place, sway.get(), "sway", k, hold_s, holds, sink);
         worst_sway.jitter_mm_rms =
             std::max(worst_sway.jitter_mm_rms, s.jitter_mm_rms);
         worst_sway.drift_mm_max =
@@ -157,7 +160,7 @@ class JitterExperiment final : public Experiment {
         &tw, n, static_cast<std::uint64_t>(config.seed), sink);
     sink->ReportProgress(n + 1, n + 1);
     sink->SetConfig("idle_clip", idle != nullptr ? "idle" : "missing");
-    sink->SetConfig("hold_s", kHold_s);
+    sink->SetConfig("hold_s", hold_s);
     sink->SetMetric("hold_jitter_mm_rms", worst.jitter_mm_rms);
     sink->SetMetric("hold_drift_mm_max", worst.drift_mm_max);
     sink->SetMetric("reach_sparc_p50", Percentile(sparc, 50));

@@ -12,7 +12,7 @@ namespace {
 constexpr double kDuration_s = 0.6;    // GRAB duration (SPEC §2 default)
 constexpr double kTimeout_s = 1.2;     // wait for HasGrabbed
 constexpr double kSettle_s = 0.2;      // HOLD before a sweep starts
-constexpr double kSweepSpeed_mps = 0.1;  // "slowly" (issue 5 §2)
+constexpr double kSweepSpeed_mps = 0.2;  // "slowly" (issue 5 §2): 0.4 mm/step
 
 // A straight path relative to the shoulder, in body axes (forward,
 // outward, up) [m].

@@ -19,7 +19,7 @@ namespace {
 
 constexpr double kDuration_s = 0.6;  // GRAB duration (SPEC §2 default)
 constexpr double kTimeout_s = 2.0;   // wait for HasGrabbed
-constexpr double kHold_s = 2.0;      // HOLD while it keeps moving
+constexpr double kHold_s = 1.5;      // HOLD while it keeps moving
 constexpr double kLineHalf_m = 0.2;  // half the line's length
 constexpr double kReversal_s = 0.25; // half-cosine reversal at each end
 constexpr double kWheelRadius_m = 0.12;

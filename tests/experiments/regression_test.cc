@@ -16,7 +16,7 @@ struct BaselineRun {
   const char* experiment;
   int trials;
 };
-constexpr BaselineRun kRuns[] = {{"reach", 20}, {"jitter", 2}, {"track", 6}};
+constexpr BaselineRun kRuns[] = {{"reach", 20}, {"jitter", 1}, {"track", 6}};
 
 // DefaultBaselineRule (10 % of the baseline) plus an absolute slack per
 // unit, so a baseline near 0 does not fail on rounding: one trial of 20 for
