@@ -37,11 +37,17 @@ test: test-release test-asan
 test-release: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
+# The sanitizer pass skips the long seeded system runs (whole suites and the
+# regression comparisons, several minutes under ASan); they run in the
+# Release pass, and the same driver code runs under ASan in the drivers'
+# smoke tests.
+ASAN_SKIP ?= Cli.RunAllRuns|Regression.IsNotWorseThanItsBaseline|CatchExperiment.MatchesTheBaselineSummary
+
 test-asan: build-asan
 	cd $(ASAN_BUILD) && ASAN_OPTIONS=$${ASAN_OPTIONS:-detect_leaks=1} \
 	  LSAN_OPTIONS=suppressions=$(CURDIR)/tools/lsan.supp \
 	  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-	  ctest --output-on-failure -j $(JOBS)
+	  ctest --output-on-failure -j $(JOBS) -E '$(ASAN_SKIP)'
 
 view: build
 	$(BUILD)/bin/objik view scenes/table.xml
