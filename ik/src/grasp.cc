@@ -1,6 +1,8 @@
 // GraspJob: validation, the primitive dispatch and the wrist rule (SPEC §4).
 #include "objik/ik/grasp.h"
 
+#include "validate_util.h"
+
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
@@ -12,20 +14,10 @@ namespace {
 
 using grasp_internal::GraspFrame;
 
-constexpr double kUnitTolerance = 1e-6;  // Validate: |v| = 1, v·w = 0
 
-bool IsFinite(const Vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-
-bool IsUnit(const Vec3& v) {
-  return IsFinite(v) && std::abs(glm::length(v) - 1) < kUnitTolerance;
-}
-
-bool IsUnit(const Quat& q) {
-  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) &&
-         std::isfinite(q.z) && std::abs(glm::length(q) - 1) < kUnitTolerance;
-}
+using internal::IsFinite;
+using internal::IsUnit;
+using internal::kUnitTolerance;
 
 bool AxesValid(const BodyAxes& axes) {
   return IsUnit(axes.right) && IsUnit(axes.up) && IsUnit(axes.forward) &&

@@ -5,25 +5,17 @@
 
 #include "objik/ik/grip_pose.h"
 
+#include "validate_util.h"
+
 namespace objik::ik {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-constexpr double kUnitTolerance = 1e-6;  // Validate: |v| = 1 within this
 constexpr double kTinyNorm = 1e-9;       // below: direction undefined
 
-bool IsFinite(const Vec3& v) {
-  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
-}
-
-bool IsUnit(const Vec3& v) {
-  return IsFinite(v) && std::abs(glm::length(v) - 1) < kUnitTolerance;
-}
-
-bool IsUnit(const Quat& q) {
-  return std::isfinite(q.w) && std::isfinite(q.x) && std::isfinite(q.y) &&
-         std::isfinite(q.z) && std::abs(glm::length(q) - 1) < kUnitTolerance;
-}
+using internal::IsFinite;
+using internal::IsUnit;
+using internal::kUnitTolerance;
 
 // Unit part of v orthogonal to unit d, or zero when v is (nearly) along d.
 Vec3 PerpTo(const Vec3& v, const Vec3& d) {
