@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "objik/sim/shell_quote.h"
 #include "objik/exp/results_io.h"
 
 namespace objik::exp {
@@ -16,18 +17,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// `text` as a single-quoted shell word.
-std::string ShellQuote(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) {
-    if (c == '\'') {
-      quoted += "'\\''";
-    } else {
-      quoted += c;
-    }
-  }
-  return quoted + "'";
-}
+using sim::ShellQuote;
 
 // Runs a shell command; its standard output goes to `output`. True when it
 // exits with 0.

@@ -12,22 +12,11 @@
 #include <sstream>
 
 #include "objik/sim/render/render_error.h"
+#include "objik/sim/shell_quote.h"
 
 namespace objik::sim {
 namespace {
 
-// Quotes `text` for /bin/sh.
-std::string ShellQuote(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text) {
-    if (c == '\'') {
-      quoted += "'\\''";
-    } else {
-      quoted += c;
-    }
-  }
-  return quoted + "'";
-}
 
 // Blocks SIGPIPE on this thread while writing to the pipe, so a dead ffmpeg
 // turns into EPIPE instead of killing the process; consumes the signal.
