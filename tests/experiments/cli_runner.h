@@ -46,6 +46,26 @@ inline std::string WriteScene(const std::string& folder,
   return path.string();
 }
 
+// The whole file as bytes ("" when it cannot be read).
+inline std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream file(path, std::ios::binary);
+  std::ostringstream text;
+  text << file.rdbuf();
+  return text.str();
+}
+
+// An empty folder `folder`/`name` under the temporary directory (created
+// when `create`).
+inline std::filesystem::path FreshDir(const std::string& folder,
+                                      const std::string& name,
+                                      bool create = true) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / folder / name;
+  std::filesystem::remove_all(dir);
+  if (create) std::filesystem::create_directories(dir);
+  return dir;
+}
+
 // True when `text` is exactly one newline-terminated line.
 inline bool OneLine(const std::string& text) {
   return !text.empty() && text.find('\n') == text.size() - 1;

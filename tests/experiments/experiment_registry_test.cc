@@ -63,17 +63,10 @@ class FailingExperiment : public StepExperiment {
 };
 
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "objik_registry_test" / name;
-  fs::remove_all(dir);
-  return dir;
+  return testing::FreshDir("objik_registry_test", name, false);
 }
 
-std::string Read(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
+std::string Read(const fs::path& path) { return testing::ReadFile(path); }
 
 RunConfig Config(const std::string& experiment, const fs::path& out) {
   RunConfig config;

@@ -15,6 +15,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "cli_runner.h"
+
 namespace objik::exp {
 namespace {
 
@@ -25,19 +27,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // A fresh, empty folder under the temporary directory.
 fs::path FreshDir(const std::string& name) {
-  const fs::path dir =
-      fs::temp_directory_path() / "objik_results_io_test" / name;
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return testing::FreshDir("objik_results_io_test", name, true);
 }
 
-std::string Read(const fs::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  std::ostringstream text;
-  text << file.rdbuf();
-  return text.str();
-}
+std::string Read(const fs::path& path) { return testing::ReadFile(path); }
 
 // The names of the files in `dir`, sorted, hidden ones included.
 std::vector<std::string> Names(const fs::path& dir) {
