@@ -5,3 +5,5 @@ target_include_directories(objik_ik PUBLIC include PRIVATE src)
 target_link_libraries(objik_ik PUBLIC glm::glm Eigen3::Eigen)
 # glm/gtx headers (quaternion helpers) are "experimental" in GLM 0.9.9
 target_compile_definitions(objik_ik PUBLIC GLM_ENABLE_EXPERIMENTAL)
+# std::sqrt without the errno branch (nothing here reads errno)
+target_compile_options(objik_ik PRIVATE -fno-math-errno)

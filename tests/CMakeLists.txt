@@ -17,6 +17,8 @@ endfunction()
 
 set(OBJIK_TEST_LIBS_objik_ik_tests objik_ik)
 objik_test_binary(objik_ik_tests ik)
+# the ik tests also test internal helpers (ik/src/*.h) on their own
+target_include_directories(objik_ik_tests PRIVATE ${PROJECT_SOURCE_DIR}/ik/src)
 
 set(OBJIK_TEST_LIBS_objik_sim_tests objik_sim)
 objik_test_binary(objik_sim_tests sim sim/mujoco_fixture.cc)

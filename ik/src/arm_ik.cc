@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/gtx/quaternion.hpp>
 
 #include "arm_ik_solvers.h"
@@ -46,7 +45,11 @@ bool ValidAxes(const BodyAxes& axes) {
          Orthogonal(axes.right, axes.forward);
 }
 
-bool ValidRig(const ArmRig& rig) {
+}  // namespace
+
+namespace internal {
+
+bool ValidArmRig(const ArmRig& rig) {
   return Unit(rig.upper_dir_U) & Unit(rig.fore_dir_F) & Unit(rig.elbow_axis_F) &
          Unit(rig.hand_long_H) & Unit(rig.hand_back_H) &
          Orthogonal(rig.hand_long_H, rig.hand_back_H) &
@@ -56,6 +59,28 @@ bool ValidRig(const ArmRig& rig) {
          (rig.upper_len > 0) & (rig.fore_len > 0) & (rig.hand_len >= 0) &
          (rig.hand_thickness >= 0);
 }
+
+bool ValidArmIkJobExceptRig(const ArmIkJob& job) {
+  const Vec3 p_ST = job.p_WT - job.p_WS;
+  bool ok = (job.arm == Arm::kRight) | (job.arm == Arm::kLeft);
+  ok &= ValidAxes(job.axes);
+  ok &= Unit(job.hand_long_W) & Unit(job.hand_back_W) &
+        Orthogonal(job.hand_long_W, job.hand_back_W);
+  ok &= NotFinite(job.p_WS) + NotFinite(job.p_WT) == 0;
+  // |p_ST| ≥ kMinTargetDistance, squared (false for NaN)
+  ok &= glm::dot(p_ST, p_ST) >= kMinTargetDistance * kMinTargetDistance;
+  if (job.method != IkMethod::kAnalytic) {
+    ok &= (job.tolerance_m > 0) & (job.max_iterations >= 1) &
+          (NotFinite(job.start.R_WU) + NotFinite(job.start.R_WF) +
+               NotFinite(job.start.R_WH) ==
+           0);
+  }
+  return ok;
+}
+
+}  // namespace internal
+
+namespace {
 
 // Signed angle of the rotation about `axis` left in q (its twist) [rad],
 // in [−π, π] whatever the sign of q.
@@ -82,28 +107,16 @@ const char* IkMethodName(IkMethod method) {
 }
 
 bool ArmIkJob::Validate() const {
-  const Vec3 p_ST = p_WT - p_WS;
-  bool ok = (arm == Arm::kRight) | (arm == Arm::kLeft);
-  ok &= ValidAxes(axes) & ValidRig(rig);
-  ok &= Unit(hand_long_W) & Unit(hand_back_W) &
-        Orthogonal(hand_long_W, hand_back_W);
-  ok &= NotFinite(p_WS) + NotFinite(p_WT) == 0;
-  // |p_ST| ≥ kMinTargetDistance, squared (false for NaN)
-  ok &= glm::dot(p_ST, p_ST) >= kMinTargetDistance * kMinTargetDistance;
-  if (method != IkMethod::kAnalytic) {
-    ok &= (tolerance_m > 0) & (max_iterations >= 1) &
-          (NotFinite(start.R_WU) + NotFinite(start.R_WF) +
-               NotFinite(start.R_WH) ==
-           0);
-  }
-  return ok;
+  return internal::ValidArmIkJobExceptRig(*this) & internal::ValidArmRig(rig);
 }
 
 ArmIkResult ArmIkJob::Run() const {
+  // (the analytic solver validates by itself: the rig once per rig)
+  if (method == IkMethod::kAnalytic) return internal::SolveAnalytic(*this);
   if (!Validate()) return ArmIkResult{};
   switch (method) {
     case IkMethod::kAnalytic:
-      return internal::SolveAnalytic(*this);
+      break;
     case IkMethod::kCcd:
       return internal::SolveCcd(*this);
     case IkMethod::kFabrik:
@@ -133,7 +146,7 @@ WristAngles ComputeWristAngles(Arm arm, const ArmRig& rig,
   const double l_long = glm::dot(l, L);
   const double l_back = glm::dot(l, B);
   WristAngles angles;
-  // (FastAtan2: within 2e-15 rad of std::atan2, a quarter of the cost)
+  // (FastAtan2: within 2.3e-15 rad of std::atan2, a quarter of the cost)
   angles.ext_deg = internal::FastAtan2(l_back, l_long) * kRadToDeg;
   angles.ulnar_deg =
       internal::FastAtan2(glm::dot(l, U),

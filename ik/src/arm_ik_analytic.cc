@@ -38,12 +38,18 @@
 // multiply-adds after the rule has chosen it, and the result is filled from
 // the quantities the solve already has rather than by FinishArmIkResult
 // (same definitions: ArmForward, ComputeWristAngles).
+// The same holds for the elbow: what the flexion moves is linear in its
+// cosine and sine (or of half the hinge turn) with coefficients that depend
+// on the rig alone, kept per rig (arm_ik_analytic_rig.h). Pairs of
+// independent angles are taken in the two lanes of one register.
 #include <cmath>
 #include <glm/gtc/quaternion.hpp>
 #include <glm/mat3x3.hpp>
 
+#include "arm_ik_analytic_rig.h"
 #include "arm_ik_solvers.h"
 #include "fast_atan2.h"
+#include "quat_from_frame.h"
 #include "swivel.h"
 
 namespace objik::ik::internal {
@@ -57,103 +63,63 @@ const double kCosMaxElbowFlex = std::cos(kMaxElbowFlexDeg * kDegToRad);
 // Below this |d0| (the sine of n's angle to the vertical) d0 falls back to
 // its limit for a target nudged forward.
 constexpr double kVerticalSine = 1e-9;
-// A hinge whose axis (nearly) lies along a bone cannot bend the arm.
+// A hinge whose axis (nearly) lies along the shoulder → wrist line cannot
+// make an arm plane.
 constexpr double kDegenerate = 1e-9;
 // `reached`: the wrist within this of the target (FinishArmIkResult) [m].
 constexpr double kReachedTolerance = 1e-9;
 
-// cos / sin of the two swivels the wrist angles are sampled at
-const double kCosMin = std::cos(kMinSwivelDeg * kDegToRad);
-const double kSinMin = std::sin(kMinSwivelDeg * kDegToRad);
-const double kCosMax = std::cos(kMaxSwivelDeg * kDegToRad);
-const double kSinMax = std::sin(kMaxSwivelDeg * kDegToRad);
+// cos / sin of the two swivels the wrist angles are sampled at, one per lane
+const Double2 kCosSampled = {std::cos(kMinSwivelDeg * kDegToRad),
+                             std::cos(kMaxSwivelDeg* kDegToRad)};
+const Double2 kSinSampled = {std::sin(kMinSwivelDeg * kDegToRad),
+                             std::sin(kMaxSwivelDeg* kDegToRad)};
 // the middle of the swivel range, about which HalfSwivelCosSin expands
 constexpr double kCentreHalfSwivelRad =
     (kMinSwivelDeg + kMaxSwivelDeg) / 4 * kDegToRad;
 const double kCosCentreHalf = std::cos(kCentreHalfSwivelRad);
 const double kSinCentreHalf = std::sin(kCentreHalfSwivelRad);
 
-// The rig's hinge seen from U (depends on the rig only). With β the flexion
-// from straight, the forearm direction is v = v_axial + cos β·v1 + sin β·v2
-// and u·v = k + r·cos β (u the upper-arm direction).
-struct Hinge {
-  Vec3 e{0.0};        // hinge axis, U
-  Vec3 v_axial{0.0};  // the part of v along e (it does not turn)
-  Vec3 v1{0.0};       // the rest of v when straight (β = 0)
-  Vec3 v2{0.0};       // e × v1
-  double k = 0;
-  double r = 0;  // < kDegenerate: the hinge cannot bend the arm
-  // cos β = c² · beta_scale − beta_offset (law of cosines)
-  double beta_scale = 0, beta_offset = 0;
-  // cos, sin of half the hinge turn from the rest place to straight
-  double half_c = 1, half_s = 0;
-};
+Double2 Splat(double v) { return Double2{v, v}; }
 
-// Turning the forearm by φ about the hinge from its rest place gives
-// u·v = k + A·cos φ + B·sin φ = k + r·cos β, β = φ − φ0, φ0 = atan2(B, A).
-Hinge MakeHinge(const ArmRig& rig) {
-  const Vec3& u = rig.upper_dir_U;
-  Hinge h;
-  h.e = rig.R_UF_rest * rig.elbow_axis_F;
-  const Vec3 v_rest = rig.R_UF_rest * rig.fore_dir_F;
-  const double e_v = glm::dot(v_rest, h.e);
-  h.v_axial = e_v * h.e;
-  const Vec3 v_perp = v_rest - h.v_axial;
-  const Vec3 e_x_v = glm::cross(h.e, v_rest);
-  h.k = glm::dot(u, h.e) * e_v;
-  const double A = glm::dot(u, v_rest) - h.k;
-  const double B = glm::dot(u, e_x_v);
-  h.r = std::sqrt(A * A + B * B);
-  if (h.r < kDegenerate) return h;
-  const double cos_phi0 = A / h.r;
-  const double sin_phi0 = B / h.r;
-  h.v1 = cos_phi0 * v_perp + sin_phi0 * e_x_v;
-  h.v2 = cos_phi0 * e_x_v - sin_phi0 * v_perp;
-  const double a = rig.upper_len;
-  const double b = rig.fore_len;
-  // cos β = ((c² − a² − b²) / (2ab) − k) / r
-  h.beta_scale = 1 / (2 * a * b * h.r);
-  h.beta_offset = (a * a + b * b + 2 * a * b * h.k) * h.beta_scale;
-  const double norm = 1 / std::sqrt(2 * (1 + cos_phi0));  // cos φ0 > −1
-  h.half_c = (1 + cos_phi0) * norm;
-  h.half_s = sin_phi0 * norm;
-  return h;
+Double2 Sqrt(Double2 v) { return Double2{std::sqrt(v[0]), std::sqrt(v[1])}; }
+
+// 1 / |v| for a v with |v|² = 1 + ε, |ε| ≤ 2e-6 (the unit tolerance of
+// Validate): 1 − ε/2 + 3ε²/8, off by under 5ε³/16 < 3e-18.
+double NearUnitInvLength(const Vec3& v) {
+  const double eps = glm::dot(v, v) - 1;
+  return 1 + eps * (-0.5 + 0.375 * eps);
 }
 
 // Step 2: the elbow, and the arm triangle it makes in the upper-arm frame.
 struct Elbow {
-  bool ok = false;        // false: the rig's hinge cannot bend the arm
-  Quat R_UF{1, 0, 0, 0};  // forearm in the upper-arm frame
+  bool ok = false;  // false: the shoulder → wrist line lies along the hinge
+  double cos_beta = 1, sin_beta = 0;  // the flexion β from straight
+  double turn_c = 1, turn_s = 0;      // cos, sin of half the hinge turn φ
   // the arm triangle as an orthonormal frame in U: x = shoulder → wrist,
   // y = the elbow axis made ⟂ x, z = x × y (the side the elbow is on)
   Vec3 x_U{0.0}, y_U{0.0}, z_U{0.0};
-  double reach = 0;     // |shoulder → wrist| [m]
-  double flex_deg = 0;  // the angle between the bones (FinishArmIkResult)
+  double reach = 0;  // |shoulder → wrist| [m]
 };
 
 // Elbow by the law of cosines (SPEC §6 step 2), in cosines and sines of
 // half angles only: the hinge quaternion needs half the turn, and
 // sin β = 2 sin(β/2) cos(β/2).
-Elbow SolveElbow(const ArmRig& rig, const Hinge& hinge, double c2) {
+Elbow SolveElbow(const AnalyticRig& rig, double c2) {
   Elbow elbow;
-  if (hinge.r < kDegenerate) return elbow;
   // unreachable: stretched (β = 0); too close: folded to the limit
-  const double cos_beta = BranchFreeClamp(
-      c2 * hinge.beta_scale - hinge.beta_offset, kCosMaxElbowFlex, 1.0);
-  const double half_c = std::sqrt(0.5 + 0.5 * cos_beta);
-  const double half_s = std::sqrt(0.5 - 0.5 * cos_beta);
-  const double sin_beta = 2 * half_c * half_s;
-  const Vec3 v = hinge.v_axial + cos_beta * hinge.v1 + sin_beta * hinge.v2;
-  const Vec3& u = rig.upper_dir_U;
-  const Vec3 p_UW = rig.upper_len * u + rig.fore_len * v;
-  // the hinge turn φ = φ0 + β from the rest place, as a quaternion
-  const double turn_c = hinge.half_c * half_c - hinge.half_s * half_s;
-  const double turn_s = hinge.half_s * half_c + hinge.half_c * half_s;
-  const Vec3 axis = turn_s * rig.elbow_axis_F;
-  elbow.R_UF = rig.R_UF_rest * Quat(turn_c, axis.x, axis.y, axis.z);
+  elbow.cos_beta = BranchFreeClamp(c2 * rig.beta_scale - rig.beta_offset,
+                                   kCosMaxElbowFlex, 1.0);
+  const double half_c = std::sqrt(0.5 + 0.5 * elbow.cos_beta);
+  const double half_s = std::sqrt(0.5 - 0.5 * elbow.cos_beta);
+  elbow.sin_beta = 2 * half_c * half_s;
+  // the hinge turn φ = φ0 + β from the rest place, halved
+  elbow.turn_c = rig.half_c * half_c - rig.half_s * half_s;
+  elbow.turn_s = rig.half_s * half_c + rig.half_c * half_s;
+  const Vec3 p_UW = rig.wrist_U.At(elbow.cos_beta, elbow.sin_beta);
   // the triangle: x along the wrist, z = x × e made unit (⟂ x and e)
+  const Vec3 side = rig.wrist_x_hinge.At(elbow.cos_beta, elbow.sin_beta);
   const double reach2 = glm::dot(p_UW, p_UW);
-  const Vec3 side = glm::cross(p_UW, hinge.e);
   const double side2 = glm::dot(side, side);
   // e within kDegenerate of x: |x × e| = |side| / reach
   if (!(side2 >= kDegenerate * kDegenerate * reach2)) return elbow;
@@ -161,10 +127,6 @@ Elbow SolveElbow(const ArmRig& rig, const Hinge& hinge, double c2) {
   elbow.x_U = p_UW * (1 / elbow.reach);
   elbow.z_U = side * (1 / std::sqrt(side2));
   elbow.y_U = glm::cross(elbow.z_U, elbow.x_U);
-  // (atan2 of |cross| and dot: accurate also near straight)
-  const Vec3 u_x_v = glm::cross(u, v);
-  elbow.flex_deg =
-      FastAtan2(std::sqrt(glm::dot(u_x_v, u_x_v)), glm::dot(u, v)) * kRadToDeg;
   elbow.ok = true;
   return elbow;
 }
@@ -203,55 +165,67 @@ SwivelCircle MakeSwivelCircle(const ArmIkJob& job, const Vec3& p_ST,
 // plane at ψ is (w·n, side·(cos ψ·w_out − sin ψ·w_down), cos ψ·w_down +
 // sin ψ·w_out), and the neutral hand's axes are fixed in the arm-triangle
 // frame; so the desired hand axes seen from the neutral hand are a 3 × 3
-// product away at any ψ.
+// product away at any ψ. Two vectors or two swivels go in the two lanes.
 struct InPlane {
-  double n = 0, down = 0, out = 0;  // w · n, w · down, w · out
+  Double2 n, down, out;  // w · n, w · down, w · out, per lane
 };
 
 struct WristOnCircle {
-  InPlane h;                  // the desired hand long axis (unit)
-  InPlane b;                  // the desired back-of-hand axis (unit, ⟂ h)
+  InPlane h;                  // the desired hand long axis (unit), both lanes
+  InPlane hb;                 // lane 0: long axis, lane 1: back-of-hand axis
   double side = 1;            // as SwivelCircle::side
   glm::dmat3 neutral_T{1.0};  // rows: neutral long, back, ulnar axis in the
                               // triangle frame (as in ComputeWristAngles)
 };
 
-InPlane SeenInPlane(const SwivelCircle& circle, const Vec3& w) {
-  return {glm::dot(w, circle.n), glm::dot(w, circle.down),
-          glm::dot(w, circle.out)};
+// The desired hand frame (long, back made ⟂ long, long × back), world.
+glm::dmat3 HandFrame(const ArmIkJob& job) {
+  const Vec3 x = job.hand_long_W * NearUnitInvLength(job.hand_long_W);
+  const Vec3 y_raw = job.hand_back_W - glm::dot(x, job.hand_back_W) * x;
+  const Vec3 y = y_raw * NearUnitInvLength(y_raw);
+  return glm::dmat3(x, y, glm::cross(x, y));
 }
 
-WristOnCircle MakeWristOnCircle(const ArmIkJob& job, const Elbow& elbow,
-                                const SwivelCircle& circle, const Quat& R_UH,
+WristOnCircle MakeWristOnCircle(const AnalyticRig& rig, const Elbow& elbow,
+                                const SwivelCircle& circle,
                                 const glm::dmat3& hand_W) {
-  const ArmRig& rig = job.rig;
   WristOnCircle w;
-  w.h = SeenInPlane(circle, hand_W[0]);
-  w.b = SeenInPlane(circle, hand_W[1]);
+  const Vec3& h = hand_W[0];
+  const Vec3& b = hand_W[1];
+  const double h_n = glm::dot(h, circle.n), b_n = glm::dot(b, circle.n);
+  const double h_d = glm::dot(h, circle.down), b_d = glm::dot(b, circle.down);
+  const double h_o = glm::dot(h, circle.out), b_o = glm::dot(b, circle.out);
+  w.h = {Splat(h_n), Splat(h_d), Splat(h_o)};
+  w.hb = {Double2{h_n, b_n}, Double2{h_d, b_d}, Double2{h_o, b_o}};
   w.side = circle.side;
   // the neutral hand R_WF · R_FH_rest, seen from the arm triangle
-  const Vec3 long_U = R_UH * rig.hand_long_H;
-  const Vec3 back_U = R_UH * rig.hand_back_H;
-  const Vec3 ulnar_U = circle.side * glm::cross(long_U, back_U);
+  const double cos_phi =
+      (elbow.turn_c - elbow.turn_s) * (elbow.turn_c + elbow.turn_s);
+  const double sin_phi = 2 * elbow.turn_c * elbow.turn_s;
+  const Vec3 long_U = rig.neutral_U[0].At(cos_phi, sin_phi);
+  const Vec3 back_U = rig.neutral_U[1].At(cos_phi, sin_phi);
+  const Vec3 ulnar_U = circle.side * rig.neutral_U[2].At(cos_phi, sin_phi);
   const glm::dmat3 triangle_U(elbow.x_U, elbow.y_U, elbow.z_U);
   w.neutral_T = glm::transpose(glm::transpose(triangle_U) *
                                glm::dmat3(long_U, back_U, ulnar_U));
   return w;
 }
 
-// A desired hand axis along the neutral long, back, ulnar axes at ψ.
-Vec3 NeutralAt(const WristOnCircle& w, const InPlane& v, double cos_psi,
-               double sin_psi) {
-  const Vec3 v_T(v.n, w.side * (cos_psi * v.out - sin_psi * v.down),
-                 cos_psi * v.down + sin_psi * v.out);
-  return w.neutral_T * v_T;
-}
+// Lane-wise: the desired axes v along the neutral long, back, ulnar axes
+// at the swivels (cos_psi, sin_psi).
+struct Lanes3 {
+  Double2 x, y, z;
+};
 
-// Wrist extension and ulnar deviation [deg] from the hand long axis l seen
-// from the neutral hand (the formulas of ComputeWristAngles).
-void WristAngles(const Vec3& l, double* ext, double* ulnar) {
-  *ext = FastAtan2(l.y, l.x) * kRadToDeg;
-  *ulnar = FastAtan2(l.z, std::sqrt(l.x * l.x + l.y * l.y)) * kRadToDeg;
+Lanes3 NeutralAt(const WristOnCircle& w, const InPlane& v, Double2 cos_psi,
+                 Double2 sin_psi) {
+  const Double2 t_x = v.n;
+  const Double2 t_y = w.side * (cos_psi * v.out - sin_psi * v.down);
+  const Double2 t_z = cos_psi * v.down + sin_psi * v.out;
+  const glm::dmat3& m = w.neutral_T;
+  return {m[0][0] * t_x + m[1][0] * t_y + m[2][0] * t_z,
+          m[0][1] * t_x + m[1][1] * t_y + m[2][1] * t_z,
+          m[0][2] * t_x + m[1][2] * t_y + m[2][2] * t_z};
 }
 
 // Hand twist about its long axis [deg] (ComputeWristAngles: what is left of
@@ -269,39 +243,37 @@ double TwistDeg(double side, const Vec3& l, const Vec3& b) {
   return FastAtan2(sin_t, cos_t) * kRadToDeg;
 }
 
-// The self-collision swivel from how far the target lies across the
-// shoulder's sagittal plane.
-double AcrossSwivel(const ArmIkJob& job, const SwivelCircle& circle) {
+// The angle between the bones [deg] and the self-collision swivel from how
+// far the target lies across the shoulder's sagittal plane, in one pair.
+// (atan2 of |cross| and dot for the bones: accurate also near straight.)
+void FlexAndAcross(const ArmIkJob& job, const AnalyticRig& rig,
+                   const Elbow& elbow, const SwivelCircle& circle,
+                   double* flex_deg, double* across_swivel_deg) {
+  const Vec3 u_x_v = rig.bones_cross.At(elbow.cos_beta, elbow.sin_beta);
+  const double u_v = rig.bones_dot_fixed + rig.bones_dot_cos * elbow.cos_beta;
   const Vec3 inward = -circle.side * job.axes.right;  // −right: right arm
   const double across_sin =
       BranchFreeClamp(glm::dot(circle.n, inward), -1.0, 1.0);
-  const double across_deg =
-      FastAtan2(across_sin, std::sqrt(1 - across_sin * across_sin)) * kRadToDeg;
-  return AcrossBodySwivelDeg(across_deg);
+  const Double2 deg =
+      FastAtan2(Double2{std::sqrt(glm::dot(u_x_v, u_x_v)), across_sin},
+                Double2{u_v, std::sqrt(1 - across_sin * across_sin)}) *
+      kRadToDeg;
+  *flex_deg = deg[0];
+  *across_swivel_deg = AcrossBodySwivelDeg(deg[1]);
 }
 
-// Step 4: the swivel from the wrist angles and the across-the-body measure.
-// Far enough across the body the elbow goes to the top of its range
-// whatever the wrist says, and the wrist samples are skipped.
-double ChooseSwivel(const ArmIkJob& job, const SwivelCircle& circle,
-                    const WristOnCircle& wrist) {
-  const double across_swivel_deg = AcrossSwivel(job, circle);
-  if (across_swivel_deg >= kMaxSwivelDeg) return kMaxSwivelDeg;
+// Step 4: the swivel from the wrist angles (sampled at both ends of the
+// range, one per lane) and the across-the-body swivel.
+double ChooseSwivel(const WristOnCircle& wrist, double across_swivel_deg) {
+  const Lanes3 l = NeutralAt(wrist, wrist.h, kCosSampled, kSinSampled);
+  const Double2 ext = FastAtan2(l.y, l.x) * kRadToDeg;
+  const Double2 ulnar = FastAtan2(l.z, Sqrt(l.x * l.x + l.y * l.y)) * kRadToDeg;
   WristSamples samples;
-  WristAngles(NeutralAt(wrist, wrist.h, kCosMin, kSinMin), &samples.ext_at_min,
-              &samples.ulnar_at_min);
-  WristAngles(NeutralAt(wrist, wrist.h, kCosMax, kSinMax), &samples.ext_at_max,
-              &samples.ulnar_at_max);
+  samples.ext_at_min = ext[0];
+  samples.ext_at_max = ext[1];
+  samples.ulnar_at_min = ulnar[0];
+  samples.ulnar_at_max = ulnar[1];
   return ChooseSwivelDeg(WristSwivelDeg(samples), across_swivel_deg);
-}
-
-// An orthonormal frame from a unit axis and a second one within 1e-6 of ⟂
-// it (Validate): the first exactly, the second made ⟂ it first.
-glm::dmat3 Frame(const Vec3& a, const Vec3& b) {
-  const Vec3 x = a * (1 / std::sqrt(glm::dot(a, a)));
-  const Vec3 y_raw = b - glm::dot(x, b) * x;
-  const Vec3 y = y_raw * (1 / std::sqrt(glm::dot(y_raw, y_raw)));
-  return glm::dmat3(x, y, glm::cross(x, y));
 }
 
 // cos and sin of ψ/2 for a swivel ψ in [kMinSwivelDeg, kMaxSwivelDeg] [deg],
@@ -325,36 +297,27 @@ void HalfSwivelCosSin(double swivel_deg, double* cos_half, double* sin_half) {
   *sin_half = kSinCentreHalf * cos_x + kCosCentreHalf * sin_x;
 }
 
-// The upper arm as a linear form in (cos ψ/2, sin ψ/2): with q_m = (cos ψ/2,
-// sin ψ/2 · m) the turn about m, q_WU = q_m ⊗ q0 = cos ψ/2 · q0 + sin ψ/2 ·
-// (0, m) ⊗ q0. R0 takes the arm triangle of U onto the arm plane at ψ = 0
+// The upper arm at ψ = 0: R0 takes the arm triangle of U onto the arm plane
 // (x = n: the wrist on the line toward the target, z = d0, y = d0 × n).
-struct UpperArmForm {
-  Quat q0{1, 0, 0, 0};    // the upper arm at ψ = 0
-  Quat m_q0{0, 0, 0, 0};  // (0, m) ⊗ q0
-};
-
-UpperArmForm MakeUpperArmForm(const Elbow& elbow, const SwivelCircle& circle) {
+Quat UpperArmAtZero(const Elbow& elbow, const SwivelCircle& circle) {
   const glm::dmat3 plane_W(circle.n, circle.side * circle.out, circle.down);
   const glm::dmat3 triangle_U(elbow.x_U, elbow.y_U, elbow.z_U);
-  UpperArmForm f;
-  f.q0 = glm::quat_cast(plane_W * glm::transpose(triangle_U));
-  const Vec3 m = -circle.side * circle.n;
-  f.m_q0 = Quat(0, m.x, m.y, m.z) * f.q0;
-  return f;
+  return QuatFromFrame(plane_W * glm::transpose(triangle_U));
 }
 
-// Steps 1 + 3 + swivel, and the result: the pose at ψ, positions and angles
-// as FinishArmIkResult has them.
-void FillResult(const ArmIkJob& job, const Elbow& elbow,
+// Steps 1 + 3 + swivel, and the result: the pose at ψ (the upper arm turned
+// from R0 about m = −side · n), positions and angles as FinishArmIkResult
+// has them.
+void FillResult(const ArmIkJob& job, const AnalyticRig& rig, const Elbow& elbow,
                 const SwivelCircle& circle, const WristOnCircle& wrist,
-                const UpperArmForm& upper, double swivel_deg,
-                ArmIkResult* result) {
+                double swivel_deg, ArmIkResult* result) {
   double ch, sh;
   HalfSwivelCosSin(swivel_deg, &ch, &sh);
+  const Vec3 m = (-circle.side * sh) * circle.n;
   ArmPose& pose = result->pose;
-  pose.R_WU = ch * upper.q0 + sh * upper.m_q0;
-  pose.R_WF = pose.R_WU * elbow.R_UF;
+  pose.R_WU = Quat(ch, m.x, m.y, m.z) * UpperArmAtZero(elbow, circle);
+  pose.R_WF =
+      pose.R_WU * (elbow.turn_c * rig.fore_c + elbow.turn_s * rig.fore_s);
   // positions (ArmForward); the wrist lies on the line toward the target
   result->p_WE =
       job.p_WS + pose.R_WU * (job.rig.upper_len * job.rig.upper_dir_U);
@@ -364,13 +327,19 @@ void FillResult(const ArmIkJob& job, const Elbow& elbow,
       glm::dot(miss, miss) <= kReachedTolerance * kReachedTolerance;
   result->status = IkStatus::kOk;
   result->swivel_deg = swivel_deg;
-  result->elbow_flex_deg = elbow.flex_deg;
-  // final wrist angles (ComputeWristAngles) at the chosen swivel
+  // final wrist angles (ComputeWristAngles) at the chosen swivel: the long
+  // axis in lane 0, the back-of-hand axis in lane 1
   const double cos_psi = (ch - sh) * (ch + sh);
   const double sin_psi = 2 * ch * sh;
-  const Vec3 l = NeutralAt(wrist, wrist.h, cos_psi, sin_psi);
-  const Vec3 b = NeutralAt(wrist, wrist.b, cos_psi, sin_psi);
-  WristAngles(l, &result->wrist_ext_deg, &result->wrist_ulnar_deg);
+  const Lanes3 hb = NeutralAt(wrist, wrist.hb, Splat(cos_psi), Splat(sin_psi));
+  const Vec3 l(hb.x[0], hb.y[0], hb.z[0]);
+  const Vec3 b(hb.x[1], hb.y[1], hb.z[1]);
+  const Double2 deg =
+      FastAtan2(Double2{l.y, l.z},
+                Double2{l.x, std::sqrt(l.x * l.x + l.y * l.y)}) *
+      kRadToDeg;
+  result->wrist_ext_deg = deg[0];
+  result->wrist_ulnar_deg = deg[1];
   result->wrist_twist_deg = TwistDeg(wrist.side, l, b);
 }
 
@@ -378,24 +347,25 @@ void FillResult(const ArmIkJob& job, const Elbow& elbow,
 
 ArmIkResult SolveAnalytic(const ArmIkJob& job) {
   ArmIkResult result;
+  const AnalyticRig& rig = AnalyticRigOf(job.rig);
+  if (!(rig.ok & ValidArmIkJobExceptRig(job))) return result;  // invalid
   const Vec3 p_ST = job.p_WT - job.p_WS;
-  const double c2 = glm::dot(p_ST, p_ST);  // > 0 (Validate)
+  const double c2 = glm::dot(p_ST, p_ST);  // > 0 (validated)
   // step 2: elbow flexion and the arm triangle
-  const Elbow elbow = SolveElbow(job.rig, MakeHinge(job.rig), c2);
+  const Elbow elbow = SolveElbow(rig, c2);
   if (!elbow.ok) return result;  // kInvalidInput
   // steps 1 + 3: the swivel circle (ψ = 0 is where the thesis's steps end)
   const SwivelCircle circle = MakeSwivelCircle(job, p_ST, c2);
   // step 4: the swivel, then the pose; the hand lies on the contact frame
   // (the rotation taking the rig's hand axes onto the desired ones)
-  const glm::dmat3 hand_W = Frame(job.hand_long_W, job.hand_back_W);
-  const glm::dmat3 hand_H = Frame(job.rig.hand_long_H, job.rig.hand_back_H);
-  result.pose.R_WH = glm::quat_cast(hand_W * glm::transpose(hand_H));
-  const Quat R_UH = elbow.R_UF * job.rig.R_FH_rest;
-  const WristOnCircle wrist =
-      MakeWristOnCircle(job, elbow, circle, R_UH, hand_W);
-  const double swivel_deg = ChooseSwivel(job, circle, wrist);
-  FillResult(job, elbow, circle, wrist, MakeUpperArmForm(elbow, circle),
-             swivel_deg, &result);
+  const glm::dmat3 hand_W = HandFrame(job);
+  result.pose.R_WH = QuatFromFrame(hand_W * rig.hand_frame_T);
+  const WristOnCircle wrist = MakeWristOnCircle(rig, elbow, circle, hand_W);
+  double across_swivel_deg;
+  FlexAndAcross(job, rig, elbow, circle, &result.elbow_flex_deg,
+                &across_swivel_deg);
+  const double swivel_deg = ChooseSwivel(wrist, across_swivel_deg);
+  FillResult(job, rig, elbow, circle, wrist, swivel_deg, &result);
   return result;
 }
 

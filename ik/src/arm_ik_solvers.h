@@ -1,10 +1,15 @@
-// The solvers behind ArmIkJob::Run (internal). Each gets a validated job.
+// The solvers behind ArmIkJob::Run (internal). Each gets a validated job,
+// except SolveAnalytic, which validates it itself.
 #ifndef OBJIK_IK_SRC_ARM_IK_SOLVERS_H_
 #define OBJIK_IK_SRC_ARM_IK_SOLVERS_H_
 
 #include "objik/ik/arm_ik.h"
 
 namespace objik::ik::internal {
+
+// The two halves of ArmIkJob::Validate (arm_ik.cc).
+bool ValidArmRig(const ArmRig& rig);
+bool ValidArmIkJobExceptRig(const ArmIkJob& job);
 
 ArmIkResult SolveAnalytic(const ArmIkJob& job);  // arm_ik_analytic.cc
 ArmIkResult SolveCcd(const ArmIkJob& job);       // arm_ik_iterative.cc

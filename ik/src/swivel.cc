@@ -38,7 +38,7 @@ Line NormalisedDeviation(double at_min, double at_max, double functional,
   return {Wrap180(at_min - functional) * inv_allowed, slope, 1 / slope};
 }
 
-// t clamped to [0, 1]; NaN (0 / 0) becomes 1.
+// t clamped to [0, 1]; NaN (0 / 0) becomes 0.
 double Clamp01(double t) { return BranchFreeClamp(t, 0.0, 1.0); }
 
 // Narrows [*lo, *hi] to the t where |g(t)| ≤ level. A flat g is within the

@@ -1,0 +1,65 @@
+// What the analytic arm IK derives from a rig alone (internal): the elbow
+// hinge seen from the upper arm, and everything the elbow flexion moves —
+// the wrist, the arm triangle, the forearm and the neutral hand — as linear
+// forms in cos / sin of the flexion, so a solve evaluates them with a few
+// multiply-adds. A rig changes rarely (IdentifySkeleton), a solve runs
+// every frame, so the solver keeps these per thread for the last few rigs.
+#ifndef OBJIK_IK_SRC_ARM_IK_ANALYTIC_RIG_H_
+#define OBJIK_IK_SRC_ARM_IK_ANALYTIC_RIG_H_
+
+#include <glm/mat3x3.hpp>
+
+#include "objik/ik/skeleton.h"
+#include "objik/ik/types.h"
+
+namespace objik::ik::internal {
+
+// A vector that turns with the elbow: fixed + cos a · cos_part + sin a ·
+// sin_part for the angle a its use names.
+struct TurningVec {
+  Vec3 fixed;
+  Vec3 cos_part;
+  Vec3 sin_part;
+  Vec3 At(double cos_a, double sin_a) const {
+    return fixed + cos_a * cos_part + sin_a * sin_part;
+  }
+};
+
+// The constants of one rig (a trivial type: no initialisers, so a
+// thread-local table of them needs no construction). β is the elbow
+// flexion from straight, φ = φ0 + β the hinge turn from the rest place.
+struct AnalyticRig {
+  bool ok;       // the rig is valid (ArmIkJob::Validate) and its hinge can bend
+                 // the arm
+  Vec3 hinge_U;  // elbow axis, U
+  // cos β = c² · beta_scale − beta_offset (law of cosines)
+  double beta_scale;
+  double beta_offset;
+  // cos, sin of φ0 / 2
+  double half_c;
+  double half_s;
+  TurningVec wrist_U;        // shoulder → wrist, U; in β
+  TurningVec wrist_x_hinge;  // (shoulder → wrist) × hinge_U; in β
+  TurningVec bones_cross;    // upper_dir × forearm direction; in β
+  // upper_dir · forearm direction = bones_dot_fixed + bones_dot_cos · cos β
+  double bones_dot_fixed;
+  double bones_dot_cos;
+  // forearm in U: R_UF = cos(φ/2) · fore_c + sin(φ/2) · fore_s
+  Quat fore_c;
+  Quat fore_s;
+  // the neutral hand's long, back and long × back axes in U; in φ
+  TurningVec neutral_U[3];
+  glm::dmat3 hand_frame_T;  // the rig's hand frame (long, back made ⟂
+                            // long, long × back) in H, transposed
+};
+
+// The constants of `rig`, from this thread's table of the last few rigs
+// (compared bit for bit), computed on a miss. Never allocates.
+const AnalyticRig& AnalyticRigOf(const ArmRig& rig);
+
+// The same, always computed (for tests).
+AnalyticRig MakeAnalyticRig(const ArmRig& rig);
+
+}  // namespace objik::ik::internal
+
+#endif  // OBJIK_IK_SRC_ARM_IK_ANALYTIC_RIG_H_
