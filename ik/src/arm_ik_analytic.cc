@@ -49,6 +49,7 @@
 #include "arm_ik_analytic_rig.h"
 #include "arm_ik_solvers.h"
 #include "fast_atan2.h"
+#include "lanes.h"
 #include "quat_from_frame.h"
 #include "swivel.h"
 
@@ -79,10 +80,6 @@ constexpr double kCentreHalfSwivelRad =
     (kMinSwivelDeg + kMaxSwivelDeg) / 4 * kDegToRad;
 const double kCosCentreHalf = std::cos(kCentreHalfSwivelRad);
 const double kSinCentreHalf = std::sin(kCentreHalfSwivelRad);
-
-Double2 Splat(double v) { return Double2{v, v}; }
-
-Double2 Sqrt(Double2 v) { return Double2{std::sqrt(v[0]), std::sqrt(v[1])}; }
 
 // 1 / |v| for a v with |v|² = 1 + ε, |ε| ≤ 2e-6 (the unit tolerance of
 // Validate): 1 − ε/2 + 3ε²/8, off by under 5ε³/16 < 3e-18.
@@ -228,19 +225,20 @@ Lanes3 NeutralAt(const WristOnCircle& w, const InPlane& v, Double2 cos_psi,
           m[0][2] * t_x + m[1][2] * t_y + m[2][2] * t_z};
 }
 
-// Hand twist about its long axis [deg] (ComputeWristAngles: what is left of
-// the hand relative to the neutral hand after the shortest swing S taking
-// the long axis L onto l), from l and the back axis b seen from the neutral
-// hand. In the right-handed axes (L, B, L × B): S·B = (−l2, l1 + l3²/(1 +
-// l1), −l2·l3/(1 + l1)), S·(L × B) = (−l3, −l2·l3/(1 + l1), l1 + l2²/(1 +
-// l1)), and b = cos θ·S·B + sin θ·S·(L × B); both scaled by 1 + l1 here.
-double TwistDeg(double side, const Vec3& l, const Vec3& b) {
+// Hand twist about its long axis (ComputeWristAngles: what is left of the
+// hand relative to the neutral hand after the shortest swing S taking the
+// long axis L onto l), from l and the back axis b seen from the neutral
+// hand, as the (sin, cos) pair of an atan2. In the right-handed axes (L, B,
+// L × B): S·B = (−l2, l1 + l3²/(1 + l1), −l2·l3/(1 + l1)), S·(L × B) =
+// (−l3, −l2·l3/(1 + l1), l1 + l2²/(1 + l1)), and b = cos θ·S·B + sin θ·
+// S·(L × B); both scaled by 1 + l1 here.
+void TwistSinCos(double side, const Vec3& l, const Vec3& b, double* sin_t,
+                 double* cos_t) {
   const double l3 = side * l.z;  // (the ulnar axis is side · L × B)
   const double b3 = side * b.z;
   const double k = 1 + l.x;
-  const double cos_t = k * (l.x * b.y - l.y * b.x) + l3 * (l3 * b.y - l.y * b3);
-  const double sin_t = k * (l.x * b3 - l3 * b.x) + l.y * (l.y * b3 - l3 * b.y);
-  return FastAtan2(sin_t, cos_t) * kRadToDeg;
+  *cos_t = k * (l.x * b.y - l.y * b.x) + l3 * (l3 * b.y - l.y * b3);
+  *sin_t = k * (l.x * b3 - l3 * b.x) + l.y * (l.y * b3 - l3 * b.y);
 }
 
 // The angle between the bones [deg] and the self-collision swivel from how
@@ -263,16 +261,20 @@ void FlexAndAcross(const ArmIkJob& job, const AnalyticRig& rig,
 }
 
 // Step 4: the swivel from the wrist angles (sampled at both ends of the
-// range, one per lane) and the across-the-body swivel.
+// range, all four angles at once) and the across-the-body swivel.
 double ChooseSwivel(const WristOnCircle& wrist, double across_swivel_deg) {
   const Lanes3 l = NeutralAt(wrist, wrist.h, kCosSampled, kSinSampled);
-  const Double2 ext = FastAtan2(l.y, l.x) * kRadToDeg;
-  const Double2 ulnar = FastAtan2(l.z, Sqrt(l.x * l.x + l.y * l.y)) * kRadToDeg;
+  const Double2 l_xy = Sqrt(l.x * l.x + l.y * l.y);
+  // extension at min, max; ulnar deviation at min, max
+  Double4 rad;
+  FastAtan2(Double4{l.y[0], l.y[1], l.z[0], l.z[1]},
+            Double4{l.x[0], l.x[1], l_xy[0], l_xy[1]}, &rad);
+  const Double4 deg = rad * kRadToDeg;
   WristSamples samples;
-  samples.ext_at_min = ext[0];
-  samples.ext_at_max = ext[1];
-  samples.ulnar_at_min = ulnar[0];
-  samples.ulnar_at_max = ulnar[1];
+  samples.ext_at_min = deg[0];
+  samples.ext_at_max = deg[1];
+  samples.ulnar_at_min = deg[2];
+  samples.ulnar_at_max = deg[3];
   return ChooseSwivelDeg(WristSwivelDeg(samples), across_swivel_deg);
 }
 
@@ -334,18 +336,25 @@ void FillResult(const ArmIkJob& job, const AnalyticRig& rig, const Elbow& elbow,
   const Lanes3 hb = NeutralAt(wrist, wrist.hb, Splat(cos_psi), Splat(sin_psi));
   const Vec3 l(hb.x[0], hb.y[0], hb.z[0]);
   const Vec3 b(hb.x[1], hb.y[1], hb.z[1]);
-  const Double2 deg =
-      FastAtan2(Double2{l.y, l.z},
-                Double2{l.x, std::sqrt(l.x * l.x + l.y * l.y)}) *
-      kRadToDeg;
+  double sin_t, cos_t;
+  TwistSinCos(wrist.side, l, b, &sin_t, &cos_t);
+  // extension, ulnar deviation, twist
+  Double4 rad;
+  FastAtan2(Double4{l.y, l.z, sin_t, 0},
+            Double4{l.x, std::sqrt(l.x * l.x + l.y * l.y), cos_t, 1}, &rad);
+  const Double4 deg = rad * kRadToDeg;
   result->wrist_ext_deg = deg[0];
   result->wrist_ulnar_deg = deg[1];
-  result->wrist_twist_deg = TwistDeg(wrist.side, l, b);
+  result->wrist_twist_deg = deg[2];
 }
 
 }  // namespace
 
-ArmIkResult SolveAnalytic(const ArmIkJob& job) {
+// Compiled twice, for AVX (a Double4 in one register) and for the baseline
+// instruction set, chosen when the program loads; the same operations in
+// the same order, so the same results (no fused multiply-add in either).
+__attribute__((target_clones("avx", "default"), flatten)) ArmIkResult
+SolveAnalytic(const ArmIkJob& job) {
   ArmIkResult result;
   const AnalyticRig& rig = AnalyticRigOf(job.rig);
   if (!(rig.ok & ValidArmIkJobExceptRig(job))) return result;  // invalid
