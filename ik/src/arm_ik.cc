@@ -5,82 +5,13 @@
 #include <glm/gtx/quaternion.hpp>
 
 #include "arm_ik_solvers.h"
+#include "arm_ik_validate.h"
 #include "fast_atan2.h"
 
 namespace objik::ik {
 namespace {
 
-constexpr double kUnitTolerance = 1e-6;
-constexpr double kMinTargetDistance = 1e-9;  // [m]
 constexpr double kRadToDeg = 180.0 / M_PI;
-
-// The checks below combine with `&` rather than `&&`: a valid job (the step
-// loop's case) runs every check anyway, so straight-line code without a
-// branch per check costs less; they accept and refuse exactly what the
-// short-circuit chain did.
-
-// 0 for a finite v, NaN otherwise (0 · ±inf and 0 · NaN are NaN); sums of
-// these are 0 exactly when every term is finite.
-double NotFinite(const Vec3& v) { return 0 * v.x + 0 * v.y + 0 * v.z; }
-
-double NotFinite(const Quat& q) {
-  return (0 * q.w + 0 * q.x) + (0 * q.y + 0 * q.z);
-}
-
-// |v| within kUnitTolerance of 1 (|v|² − 1 ≈ 2(|v| − 1); no square root).
-// False for a non-finite v (the comparison with NaN fails).
-bool Unit(const Vec3& v) {
-  return std::abs(glm::dot(v, v) - 1) < 2 * kUnitTolerance;
-}
-
-// |a · b| below kUnitTolerance; false for a non-finite a or b.
-bool Orthogonal(const Vec3& a, const Vec3& b) {
-  return std::abs(glm::dot(a, b)) < kUnitTolerance;
-}
-
-// Unit body axes, pairwise orthogonal.
-bool ValidAxes(const BodyAxes& axes) {
-  return Unit(axes.right) & Unit(axes.up) & Unit(axes.forward) &
-         Orthogonal(axes.right, axes.up) & Orthogonal(axes.up, axes.forward) &
-         Orthogonal(axes.right, axes.forward);
-}
-
-}  // namespace
-
-namespace internal {
-
-bool ValidArmRig(const ArmRig& rig) {
-  return Unit(rig.upper_dir_U) & Unit(rig.fore_dir_F) & Unit(rig.elbow_axis_F) &
-         Unit(rig.hand_long_H) & Unit(rig.hand_back_H) &
-         Orthogonal(rig.hand_long_H, rig.hand_back_H) &
-         (NotFinite(rig.R_UF_rest) + NotFinite(rig.R_FH_rest) +
-              0 * rig.elbow_rest_rad ==
-          0) &
-         (rig.upper_len > 0) & (rig.fore_len > 0) & (rig.hand_len >= 0) &
-         (rig.hand_thickness >= 0);
-}
-
-bool ValidArmIkJobExceptRig(const ArmIkJob& job) {
-  const Vec3 p_ST = job.p_WT - job.p_WS;
-  bool ok = (job.arm == Arm::kRight) | (job.arm == Arm::kLeft);
-  ok &= ValidAxes(job.axes);
-  ok &= Unit(job.hand_long_W) & Unit(job.hand_back_W) &
-        Orthogonal(job.hand_long_W, job.hand_back_W);
-  ok &= NotFinite(job.p_WS) + NotFinite(job.p_WT) == 0;
-  // |p_ST| ≥ kMinTargetDistance, squared (false for NaN)
-  ok &= glm::dot(p_ST, p_ST) >= kMinTargetDistance * kMinTargetDistance;
-  if (job.method != IkMethod::kAnalytic) {
-    ok &= (job.tolerance_m > 0) & (job.max_iterations >= 1) &
-          (NotFinite(job.start.R_WU) + NotFinite(job.start.R_WF) +
-               NotFinite(job.start.R_WH) ==
-           0);
-  }
-  return ok;
-}
-
-}  // namespace internal
-
-namespace {
 
 // Signed angle of the rotation about `axis` left in q (its twist) [rad],
 // in [−π, π] whatever the sign of q.

@@ -48,6 +48,7 @@
 
 #include "arm_ik_analytic_rig.h"
 #include "arm_ik_solvers.h"
+#include "arm_ik_validate.h"
 #include "fast_atan2.h"
 #include "lanes.h"
 #include "quat_from_frame.h"

@@ -7,6 +7,7 @@
 #include <type_traits>
 
 #include "arm_ik_solvers.h"
+#include "arm_ik_validate.h"
 
 namespace objik::ik::internal {
 namespace {
@@ -104,23 +105,14 @@ void MakeHandFrame(const ArmRig& rig, AnalyticRig* out) {
 }
 
 // This thread's rigs: the rig bits as the key, round-robin replacement.
-constexpr int kRigDoubles = sizeof(ArmRig) / sizeof(double);
-static_assert(sizeof(ArmRig) == kRigDoubles * sizeof(double),
-              "ArmRig is compared bit for bit: it must have no padding");
-
 struct RigTable {
-  double keys[kRigsKept][kRigDoubles];
+  RigKey keys[kRigsKept];
   AnalyticRig rigs[kRigsKept];
   bool filled[kRigsKept];
-  int last;  // the entry that matched last
   int next;  // the entry a miss replaces
 };
 static_assert(std::is_trivial_v<RigTable>,
               "a thread_local RigTable must need no construction");
-
-bool Matches(const double* key, const ArmRig& rig) {
-  return std::memcmp(key, &rig, sizeof rig) == 0;
-}
 
 }  // namespace
 
@@ -134,22 +126,19 @@ AnalyticRig MakeAnalyticRig(const ArmRig& rig) {
   return out;
 }
 
-const AnalyticRig& AnalyticRigOf(const ArmRig& rig) {
+const AnalyticRig& LookUpAnalyticRig(const ArmRig& rig) {
   thread_local RigTable table;  // zero-initialised: nothing filled
-  if (table.filled[table.last] && Matches(table.keys[table.last], rig))
-    return table.rigs[table.last];
-  for (int i = 0; i < kRigsKept; ++i) {
-    if (table.filled[i] && Matches(table.keys[i], rig)) {
-      table.last = i;
-      return table.rigs[i];
-    }
+  int i = 0;
+  while (i < kRigsKept && !(table.filled[i] && SameRig(table.keys[i], rig)))
+    ++i;
+  if (i == kRigsKept) {  // a miss
+    i = table.next;
+    table.next = (i + 1) % kRigsKept;
+    std::memcpy(table.keys[i].words, &rig, sizeof rig);
+    table.rigs[i] = MakeAnalyticRig(rig);
+    table.filled[i] = true;
   }
-  const int i = table.next;
-  table.next = (i + 1) % kRigsKept;
-  std::memcpy(table.keys[i], &rig, sizeof rig);
-  table.rigs[i] = MakeAnalyticRig(rig);
-  table.filled[i] = true;
-  table.last = i;
+  last_analytic_rig = {&table.keys[i], &table.rigs[i]};
   return table.rigs[i];
 }
 

@@ -7,6 +7,8 @@
 #ifndef OBJIK_IK_SRC_ARM_IK_ANALYTIC_RIG_H_
 #define OBJIK_IK_SRC_ARM_IK_ANALYTIC_RIG_H_
 
+#include <cstdint>
+#include <cstring>
 #include <glm/mat3x3.hpp>
 
 #include "objik/ik/skeleton.h"
@@ -55,7 +57,42 @@ struct AnalyticRig {
 
 // The constants of `rig`, from this thread's table of the last few rigs
 // (compared bit for bit), computed on a miss. Never allocates.
-const AnalyticRig& AnalyticRigOf(const ArmRig& rig);
+inline const AnalyticRig& AnalyticRigOf(const ArmRig& rig);
+
+// What AnalyticRigOf does past its fast path (the rig that matched last):
+// searches the table, computes the constants on a miss, and makes the
+// result the one that matched last.
+const AnalyticRig& LookUpAnalyticRig(const ArmRig& rig);
+
+// The rig bits, as the table keeps them.
+inline constexpr int kRigWords = sizeof(ArmRig) / sizeof(std::uint64_t);
+static_assert(sizeof(ArmRig) == kRigWords * sizeof(std::uint64_t),
+              "ArmRig is compared bit for bit: it must have no padding");
+struct RigKey {
+  std::uint64_t words[kRigWords];
+};
+
+// True when `rig` has exactly the bits of `key`.
+inline bool SameRig(const RigKey& key, const ArmRig& rig) {
+  RigKey bits;
+  std::memcpy(bits.words, &rig, sizeof rig);
+  std::uint64_t differ = 0;
+  for (int i = 0; i < kRigWords; ++i) differ |= key.words[i] ^ bits.words[i];
+  return differ == 0;
+}
+
+// This thread's rig that matched last (null before the first solve).
+struct LastRig {
+  const RigKey* key;
+  const AnalyticRig* rig;
+};
+inline thread_local LastRig last_analytic_rig;  // zero-initialised
+
+inline const AnalyticRig& AnalyticRigOf(const ArmRig& rig) {
+  const LastRig& last = last_analytic_rig;
+  if (last.key != nullptr && SameRig(*last.key, rig)) return *last.rig;
+  return LookUpAnalyticRig(rig);
+}
 
 // The same, always computed (for tests).
 AnalyticRig MakeAnalyticRig(const ArmRig& rig);

@@ -7,10 +7,6 @@
 
 namespace objik::ik::internal {
 
-// The two halves of ArmIkJob::Validate (arm_ik.cc).
-bool ValidArmRig(const ArmRig& rig);
-bool ValidArmIkJobExceptRig(const ArmIkJob& job);
-
 ArmIkResult SolveAnalytic(const ArmIkJob& job);  // arm_ik_analytic.cc
 ArmIkResult SolveCcd(const ArmIkJob& job);       // arm_ik_iterative.cc
 ArmIkResult SolveFabrik(const ArmIkJob& job);    // arm_ik_iterative.cc
