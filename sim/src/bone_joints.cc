@@ -8,8 +8,6 @@
 namespace objik::sim {
 namespace {
 
-constexpr int kMaxHinges = 3;
-
 int QposSize(int type) {
   switch (type) {
     case mjJNT_FREE:
@@ -43,10 +41,11 @@ BoneJoints BoneJoints::ForBody(const mjModel* m, int body,
   };
   if (first_type == mjJNT_FREE || first_type == mjJNT_BALL) {
     if (joints.joint_count != 1) fail("combines a free/ball joint with others");
-    joints.kind = first_type == mjJNT_FREE ? JointKind::kFree : JointKind::kBall;
+    joints.kind =
+        first_type == mjJNT_FREE ? JointKind::kFree : JointKind::kBall;
     return joints;
   }
-  if (joints.joint_count > kMaxHinges) fail("has more than 3 joints");
+  if (joints.joint_count > kMaxFitHinges) fail("has more than 3 joints");
   joints.kind = JointKind::kHinges;
   for (int j = joints.first_joint; j < joints.first_joint + joints.joint_count;
        ++j) {
@@ -95,7 +94,8 @@ void BoneJoints::Solve(const mjModel* m, int body, const ik::Vec3& p_PB,
 void BoneJoints::Copy(const mjModel* m, const double* from, double* to) const {
   for (int j = first_joint; j < first_joint + joint_count; ++j) {
     const int adr = m->jnt_qposadr[j];
-    for (int i = 0; i < QposSize(m->jnt_type[j]); ++i) to[adr + i] = from[adr + i];
+    for (int i = 0; i < QposSize(m->jnt_type[j]); ++i)
+      to[adr + i] = from[adr + i];
   }
 }
 

@@ -1,10 +1,11 @@
 #include "objik/sim/hinge_fit.h"
 
-#include "objik/ik/rotation.h"
-
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+
+#include "objik/ik/rotation.h"
 
 namespace objik::sim {
 namespace {
@@ -25,30 +26,44 @@ HingeFitResult FitOne(const Hinge& hinge, const ik::Quat& target) {
   if (angle < -M_PI) angle += 2 * M_PI;
   HingeFitResult result;
   result.angles = {Clamp(angle, hinge)};
-  result.error_rad = RotationAngle(HingeRotation({hinge}, result.angles), target);
+  result.error_rad =
+      RotationAngle(HingeRotation({hinge}, result.angles), target);
   return result;
 }
+
+// At most kMaxFitHinges hinges, so the Gauss-Newton step below has
+// fixed-size storage: no allocation per step.
+constexpr int kMaxHinges = kMaxFitHinges;
+using Jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxHinges>;
+using Normal = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
+                             kMaxHinges, kMaxHinges>;
+using Step = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxHinges, 1>;
 
 // Projected Gauss-Newton on the body-frame rotation error.
 HingeFitResult Refine(const std::vector<Hinge>& hinges, const ik::Quat& target,
                       std::vector<double> angles) {
   const int n = static_cast<int>(hinges.size());
   for (int k = 0; k < n; ++k) angles[k] = Clamp(angles[k], hinges[k]);
+  ik::Quat turns[kMaxHinges];  // each hinge's rotation at `angles`
   for (int iter = 0; iter < kMaxIterations; ++iter) {
-    ik::Quat current = HingeRotation(hinges, angles);
-    ik::Vec3 error = ik::RotationVector(glm::conjugate(current) * target);
+    ik::Quat current(1, 0, 0, 0);
+    for (int k = 0; k < n; ++k) {
+      turns[k] = glm::angleAxis(angles[k], hinges[k].axis);
+      current = current * turns[k];
+    }
+    const ik::Vec3 error = ik::RotationVector(glm::conjugate(current) * target);
     if (glm::dot(error, error) < kTolerance * kTolerance) break;
     // column k: axis k expressed in the final body frame
-    Eigen::Matrix<double, 3, Eigen::Dynamic> jacobian(3, n);
+    Jacobian jacobian(3, n);
     ik::Quat after(1, 0, 0, 0);
     for (int k = n - 1; k >= 0; --k) {
-      ik::Vec3 column = glm::conjugate(after) * hinges[k].axis;
+      const ik::Vec3 column = glm::conjugate(after) * hinges[k].axis;
       jacobian.col(k) << column.x, column.y, column.z;
-      after = glm::angleAxis(angles[k], hinges[k].axis) * after;
+      after = turns[k] * after;
     }
-    Eigen::MatrixXd normal = jacobian.transpose() * jacobian;
+    Normal normal = jacobian.transpose() * jacobian;
     normal.diagonal().array() += kDamping;
-    Eigen::VectorXd step = normal.ldlt().solve(
+    const Step step = normal.ldlt().solve(
         jacobian.transpose() * Eigen::Vector3d(error.x, error.y, error.z));
     double moved = 0;
     for (int k = 0; k < n; ++k) {
@@ -78,6 +93,9 @@ ik::Quat HingeRotation(const std::vector<Hinge>& hinges,
 HingeFitResult FitHinges(const std::vector<Hinge>& hinges,
                          const ik::Quat& target,
                          const std::vector<double>& start) {
+  if (hinges.size() > kMaxFitHinges) {
+    throw std::invalid_argument("FitHinges: more than 3 hinges in a chain");
+  }
   if (hinges.empty()) return {{}, RotationAngle(ik::Quat(1, 0, 0, 0), target)};
   if (hinges.size() == 1) return FitOne(hinges[0], target);
   std::vector<double> begin = start;

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <stdexcept>
 
 namespace objik::sim {
 namespace {
@@ -57,6 +58,13 @@ TEST(FitHinges, ClampsToTheRange) {
   HingeFitResult fit = FitHinges(hinges, HingeRotation(hinges, truth), {});
   EXPECT_LE(fit.angles[1], 0.5 + 1e-12);
   EXPECT_GT(fit.error_rad, 0.1);
+}
+
+TEST(FitHinges, RefusesMoreThanThreeHinges) {
+  std::vector<Hinge> hinges = ThreeAxes();
+  hinges.push_back(hinges[0]);
+  EXPECT_THROW(FitHinges(hinges, ik::Quat(1, 0, 0, 0), {}),
+               std::invalid_argument);
 }
 
 TEST(FitHinges, NoHingesReportsTheWholeRotationAsError) {

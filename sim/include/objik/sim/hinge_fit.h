@@ -9,12 +9,15 @@
 
 namespace objik::sim {
 
+// The longest hinge chain FitHinges solves (a body's joints in MuJoCo).
+inline constexpr int kMaxFitHinges = 3;
+
 // One hinge of a body's joint chain, applied in order (MuJoCo semantics: the
 // body rotation is R = Rot(a_0, θ_0) · Rot(a_1, θ_1) · ..., each axis in the
 // frame left by the previous hinges).
 struct Hinge {
   ik::Vec3 axis{0, 0, 1};  // unit axis
-  double lower = -1e9;      // angle limits [rad]
+  double lower = -1e9;     // angle limits [rad]
   double upper = 1e9;
 };
 
@@ -30,6 +33,8 @@ struct HingeFitResult {
 // that does not reach the target. One hinge is solved in closed form (the
 // twist of `target` about the axis, clamped). Exact (error < 1e-9) whenever
 // the target is reachable by three independent axes within the limits.
+// Throws std::invalid_argument for more than kMaxFitHinges hinges. Allocates
+// only the result.
 HingeFitResult FitHinges(const std::vector<Hinge>& hinges,
                          const ik::Quat& target,
                          const std::vector<double>& start);
