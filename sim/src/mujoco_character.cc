@@ -25,8 +25,8 @@ MujocoCharacter::MujocoCharacter(Scene* scene, const std::string& root_body)
     }
     Bone bone;
     bone.body = body;
-    bone.parent = body == root ? ik::kNoBone
-                               : bone_of_body_[m->body_parentid[body]];
+    bone.parent =
+        body == root ? ik::kNoBone : bone_of_body_[m->body_parentid[body]];
     bone.joints = BoneJoints::ForBody(m, body, scene->path());
     bone_of_body_[body] = static_cast<ik::BoneId>(bones_.size());
     if (bone.parent != ik::kNoBone) {
@@ -105,7 +105,6 @@ void MujocoCharacter::SetBone(ik::BoneId bone_id, const ik::Vec3& translation_P,
   }
   bone.joints.Solve(m, bone.body, translation_P, rotation_P, override_.data());
   bone.override_weight = 1;
-  bone.sent_this_frame = true;
   bone.joints.Copy(m, override_.data(), target_.data());
   if (mode_ == DriveMode::kKinematic) {
     bone.joints.Copy(m, override_.data(), scene_->data()->qpos);
@@ -115,7 +114,8 @@ void MujocoCharacter::SetBone(ik::BoneId bone_id, const ik::Vec3& translation_P,
 
 void MujocoCharacter::ResetAnimationPose() {
   const mjModel* m = scene_->model();
-  for (const Bone& bone : bones_) bone.joints.Copy(m, m->qpos0, animation_.data());
+  for (const Bone& bone : bones_)
+    bone.joints.Copy(m, m->qpos0, animation_.data());
 }
 
 void MujocoCharacter::ComposeTarget() {
@@ -138,16 +138,20 @@ void MujocoCharacter::WriteTargetToQpos() {
   scene_->InvalidatePoses();
 }
 
-void MujocoCharacter::BeginIkFrame() {
-  for (Bone& bone : bones_) bone.sent_this_frame = false;
-}
-
-void MujocoCharacter::EndIkFrame(double dt) {
+void MujocoCharacter::BeginIkFrame(double dt) {
+  // every override fades as though the IK sent nothing this frame; SetBone
+  // puts a sent bone back at weight 1, so what the IK reads (the hand a
+  // carried object is placed in) is the pose this frame ends with
   for (Bone& bone : bones_) {
-    if (bone.sent_this_frame || bone.override_weight <= 0) continue;
+    if (bone.override_weight <= 0) continue;
     const double fade = blend_out_s_ > 0 ? dt / blend_out_s_ : 1.0;
     bone.override_weight = std::max(0.0, bone.override_weight - fade);
   }
+  ComposeTarget();
+  if (mode_ == DriveMode::kKinematic) WriteTargetToQpos();
+}
+
+void MujocoCharacter::EndIkFrame() {
   ComposeTarget();
   if (mode_ == DriveMode::kKinematic) WriteTargetToQpos();
 }

@@ -44,9 +44,9 @@ void Stepper::Physics(double dt) {
 }
 
 void Stepper::UpdateIk(double dt) {
-  for (Driven& driven : characters_) driven.character->BeginIkFrame();
+  for (Driven& driven : characters_) driven.character->BeginIkFrame(dt);
   if (ik_update_) ik_update_(dt);
-  for (Driven& driven : characters_) driven.character->EndIkFrame(dt);
+  for (Driven& driven : characters_) driven.character->EndIkFrame();
   scene_->RefreshPoses();
 }
 

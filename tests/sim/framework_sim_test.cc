@@ -172,8 +172,9 @@ TEST_F(FrameworkSimTest, DISABLED_HeldMugStaysWhereItWasGrabbed) {
   const double drift_mm = 1e3 * glm::length(mug_->Position() - p0);
   EXPECT_LT(drift_mm, 5.0);
   EXPECT_LT(palm_mm, 1.0);
-  std::printf("1 s hold: mug drift %.1f mm, palm error %.1f mm, axis %.1f deg\n",
-              drift_mm, palm_mm, axis_deg);
+  std::printf(
+      "1 s hold: mug drift %.1f mm, palm error %.1f mm, axis %.1f deg\n",
+      drift_mm, palm_mm, axis_deg);
 }
 
 TEST_F(FrameworkSimTest, CarriedMugFollowsTheAnimatedHand) {
@@ -185,26 +186,28 @@ TEST_F(FrameworkSimTest, CarriedMugFollowsTheAnimatedHand) {
   ASSERT_NE(carry, nullptr);
   constexpr double kFade_s = 0.3;  // = the IK overrides' blend-out
   world_->player(0).Play(*carry, kFade_s);
-  double follow = 0, lag = 0, still = 0, moved = 0;
+  double follow = 0, blending = 0, still = 0, moved = 0;
   const ik::Vec3 p0 = mug_->Position();
   for (int i = 0; i < 250; ++i) {
     world_->stepper().Step();
     EXPECT_TRUE(mug_->carried());
     // the sim keeps the mug exactly where the framework set it
     follow = std::max(follow, glm::length(mug_->Position() - object_->set_p));
-    // the palm on the contact: while the arm still moves, the hand moves
-    // on in stage 4 after the mug was placed in stage 3 (one step behind)
-    double& worst = i * dt() < kFade_s + 0.05 ? lag : still;
+    // the palm on the contact, also while the arm blends from the IK's
+    // grip into the clip (the stepper fades the overrides before the IK
+    // places the mug, so the hand does not move on after it)
+    double& worst = i * dt() < kFade_s + 0.05 ? blending : still;
     worst = std::max(worst, Contact(id).palm_error_m);
     moved = std::max(moved, glm::length(mug_->Position() - p0));
   }
   EXPECT_LT(follow, 1e-6);
+  EXPECT_LT(blending, 1e-6);
   EXPECT_LT(still, 1e-6);
   EXPECT_GT(moved, 0.05);  // the carry pose lifted it off the table
   std::printf(
       "carry: follows the set pose within %.1e m; palm-contact %.1e "
       "m (arm at rest), %.1e m (arm blending), mug moved %.3f m\n",
-      follow, still, lag, moved);
+      follow, still, blending, moved);
   RecordProperty("carry_follow_error_m", std::to_string(follow));
 }
 

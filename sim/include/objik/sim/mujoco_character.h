@@ -77,11 +77,13 @@ class MujocoCharacter final : public ik::Character {
   const std::vector<double>& target_pose() const { return target_; }
 
   // Per-step hooks for the Stepper (the order is documented there).
-  void BeginIkFrame();             // before the IK update of a frame
-  void EndIkFrame(double dt);      // after it: fade overrides not sent
-  void PrepareStep(double dt);     // before mj_step1: kinematic pinning
-  void ComputeControls();          // between mj_step1 and mj_step2
-  void FinishStep();               // after mj_step2: kinematic re-pinning
+  // Before the IK update of a frame: fades every override by dt (bones the
+  // IK sends in this frame are back at weight 1 through SetBone).
+  void BeginIkFrame(double dt);
+  void EndIkFrame();            // after it: the target composed again
+  void PrepareStep(double dt);  // before mj_step1: kinematic pinning
+  void ComputeControls();       // between mj_step1 and mj_step2
+  void FinishStep();            // after mj_step2: kinematic re-pinning
 
  private:
   struct Bone {
@@ -91,7 +93,6 @@ class MujocoCharacter final : public ik::Character {
     BoneJoints joints;
     double length = 0;
     double override_weight = 0;  // 1 while the IK sends the bone
-    bool sent_this_frame = false;
   };
   void RefreshIfDirty() const;
   void ComposeTarget();
@@ -103,12 +104,12 @@ class MujocoCharacter final : public ik::Character {
   DriveMode mode_ = DriveMode::kKinematic;
   TrackingGains gains_;
   double blend_out_s_ = 0.3;
-  std::vector<double> animation_;   // (nq)
-  std::vector<double> override_;    // (nq) IK values
-  std::vector<double> target_;      // (nq) composed target
+  std::vector<double> animation_;        // (nq)
+  std::vector<double> override_;         // (nq) IK values
+  std::vector<double> target_;           // (nq) composed target
   std::vector<double> previous_target_;  // (nq) for kinematic velocities
-  std::vector<double> scratch_;     // (nv)
-  std::vector<double> torque_;      // (nv)
+  std::vector<double> scratch_;          // (nv)
+  std::vector<double> torque_;           // (nv)
   JointControls controls_;
 };
 

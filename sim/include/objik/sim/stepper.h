@@ -9,12 +9,19 @@
 //                     controls between mj_step1 and mj_step2; pins are
 //                     re-applied after the step and mj_kinematics makes every
 //                     pose current;
-//   3. IK update      the hook (the IK framework's Update(dt)) reads the
-//                     current bones and objects and sends bones (SetBone)
+//   3. IK update      the IK overrides fade back to the animation as though
+//                     no bone were sent (kinematic: written to qpos); then
+//                     the hook (the IK framework's Update(dt)) reads the
+//                     current bones and objects and sends bones (SetBone:
+//                     back at weight 1; kinematic: written to qpos at once)
 //                     and object poses;
-//   4. bones applied  the IK overrides are composed onto the animation
-//                     (bones no longer sent fade back); kinematic: written to
-//                     qpos now; dynamic: tracked from the next step on.
+//   4. bones applied  the target is composed from the animation and the
+//                     overrides; kinematic: qpos already holds it; dynamic:
+//                     tracked from the next step on.
+//
+// Nothing moves a kinematic character between stage 3's reads and the end of
+// the step, so an object the IK places in a hand (CARRY) is where that hand
+// ends the step, also while the arm blends back to the animation.
 #ifndef OBJIK_SIM_STEPPER_H_
 #define OBJIK_SIM_STEPPER_H_
 
