@@ -17,8 +17,7 @@ MujocoObject::MujocoObject(Scene* scene, const std::string& body)
   }
 }
 
-std::vector<std::unique_ptr<MujocoObject>> MujocoObject::FindAll(
-    Scene* scene) {
+std::vector<std::unique_ptr<MujocoObject>> MujocoObject::FindAll(Scene* scene) {
   const mjModel* m = scene->model();
   std::vector<bool> has_grip(m->nbody, false);
   for (int site = 0; site < m->nsite; ++site) {
@@ -48,6 +47,7 @@ ik::Quat MujocoObject::Rotation() const {
 void MujocoObject::SetPosition(const ik::Vec3& p_WO) {
   if (!is_free()) return;
   p_WO_ = p_WO;
+  placed_since_step_ = carried_;
   FromVec3(p_WO, scene_->data()->qpos + free_qpos_);
   scene_->InvalidatePoses();
 }
@@ -55,6 +55,7 @@ void MujocoObject::SetPosition(const ik::Vec3& p_WO) {
 void MujocoObject::SetRotation(const ik::Quat& R_WO) {
   if (!is_free()) return;
   R_WO_ = glm::normalize(R_WO);
+  placed_since_step_ = carried_;
   FromQuat(R_WO_, scene_->data()->qpos + free_qpos_ + 3);
   scene_->InvalidatePoses();
 }
@@ -64,7 +65,8 @@ void MujocoObject::SetCollisions(bool on) {
   const int first = m->body_geomadr[body_];
   const int count = m->body_geomnum[body_];
   if (!on) {
-    saved_contype_.assign(m->geom_contype + first, m->geom_contype + first + count);
+    saved_contype_.assign(m->geom_contype + first,
+                          m->geom_contype + first + count);
     saved_conaffinity_.assign(m->geom_conaffinity + first,
                               m->geom_conaffinity + first + count);
   }
@@ -80,6 +82,7 @@ void MujocoObject::IKStartCarrying() {
   p_WO_ = p_prev_ = ToVec3(qpos);
   R_WO_ = R_prev_ = ToQuat(qpos + 3);
   v_W_ = w_W_ = ik::Vec3(0.0);
+  placed_since_step_ = false;
   carried_ = true;
   SetCollisions(false);
   Pin();
@@ -87,6 +90,9 @@ void MujocoObject::IKStartCarrying() {
 
 void MujocoObject::IKStopCarrying() {
   if (!carried_) return;
+  // placed again since the last step began (a release between steps): the
+  // velocity of that last placement, not of the step before
+  if (placed_since_step_ && dt_ > 0) CarriedVelocity();
   carried_ = false;
   SetCollisions(true);
   Pin();  // leaves with the carried velocity
@@ -102,10 +108,16 @@ void MujocoObject::Pin() {
   scene_->InvalidatePoses();
 }
 
+void MujocoObject::CarriedVelocity() {
+  v_W_ = (p_WO_ - p_prev_) / dt_;
+  w_W_ = ik::RotationVector(R_WO_ * glm::conjugate(R_prev_)) / dt_;
+}
+
 void MujocoObject::PrepareStep(double dt) {
   if (!carried_) return;
-  v_W_ = (p_WO_ - p_prev_) / dt;
-  w_W_ = ik::RotationVector(R_WO_ * glm::conjugate(R_prev_)) / dt;
+  dt_ = dt;
+  CarriedVelocity();
+  placed_since_step_ = false;
   p_prev_ = p_WO_;
   R_prev_ = R_WO_;
   Pin();

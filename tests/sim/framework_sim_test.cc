@@ -281,23 +281,19 @@ TEST_F(FrameworkRelease, MugReleasedInTheIkStageLeavesWithThePalmsVelocity) {
   RecordProperty("release_velocity_error", std::to_string(err));
 }
 
-// Released between steps, the mug leaves from the pose of the last step
-// but with the velocity MujocoObject derived one step earlier (its
-// PrepareStep differences the carried pose before the IK moves it): it
-// matches the palm's velocity of the step before. KNOWN GAP: against the
-// palm's latest velocity the error is ~13 % at the throw's release point;
-// the fix belongs in MujocoObject::IKStopCarrying (difference the last set
-// pose) or an ik::Object velocity hand-over (see the report).
-TEST_F(FrameworkRelease, MugReleasedBetweenStepsLeavesWithTheLaggedVelocity) {
+// Released between steps (as a script does), the mug leaves from the pose
+// of the last step with the velocity of that last step: MujocoObject
+// differences the pose set after the step began (it used to hand over the
+// velocity it derived one step earlier, ~13 % off at the throw's release).
+TEST_F(FrameworkRelease, MugReleasedBetweenStepsLeavesWithThePalmsVelocity) {
   const Release r = Run(false);
-  const double lagged = r.Error(r.v_palm_before);
   const double latest = r.Error(r.v_palm_last);
-  EXPECT_LT(lagged, 0.01);
+  EXPECT_LT(latest, 0.01);
   std::printf(
-      "release between steps: palm %.2f m/s, error %.2f %% vs the "
-      "step before, %.2f %% vs the last step\n",
-      glm::length(r.v_palm_last), 100 * lagged, 100 * latest);
-  RecordProperty("release_velocity_error_latest", std::to_string(latest));
+      "release between steps: palm %.2f m/s, error %.2f %% vs the last "
+      "step, %.2f %% vs the step before\n",
+      glm::length(r.v_palm_last), 100 * latest, 100 * r.Error(r.v_palm_before));
+  RecordProperty("release_velocity_error", std::to_string(latest));
 }
 
 // KNOWN GAP (enable with --gtest_also_run_disabled_tests): with the arm

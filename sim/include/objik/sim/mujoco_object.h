@@ -23,9 +23,10 @@ std::vector<ik::Primitive> GripPrimitives(const Scene& scene, int body);
 // Carrying (SPEC §1, §9): IKStartCarrying() takes the body out of free-body
 // physics: from then on it stays exactly at the pose last set (starting at
 // its current pose, so there is no snap) and it does not collide. Its
-// velocity is the rate of change of that pose. IKStopCarrying() hands it
-// back to physics with that linear and angular velocity: a release at
-// speed is a throw.
+// velocity is the rate of change of that pose over the last step (also when
+// it was set again after that step began). IKStopCarrying() hands it back
+// to physics with that linear and angular velocity: a release at speed is
+// a throw.
 class MujocoObject final : public ik::Object {
  public:
   // Throws SceneError when the body does not exist or a grip site is bad.
@@ -61,6 +62,8 @@ class MujocoObject final : public ik::Object {
  private:
   void Pin();
   void SetCollisions(bool on);
+  // v_W_, w_W_ from the carried pose now and at the last step (dt_ > 0).
+  void CarriedVelocity();
 
   Scene* scene_;
   int body_;
@@ -69,12 +72,14 @@ class MujocoObject final : public ik::Object {
   int free_qpos_ = -1;  // qpos address of the free joint, or -1
   int free_dof_ = -1;   // dof address of the free joint
   bool carried_ = false;
-  ik::Vec3 p_WO_{0.0};           // carried pose
+  ik::Vec3 p_WO_{0.0};  // carried pose
   ik::Quat R_WO_{1, 0, 0, 0};
-  ik::Vec3 p_prev_{0.0};         // carried pose at the previous step
+  ik::Vec3 p_prev_{0.0};  // carried pose at the previous step
   ik::Quat R_prev_{1, 0, 0, 0};
   ik::Vec3 v_W_{0.0};
   ik::Vec3 w_W_{0.0};
+  double dt_ = 0;                   // timestep of the last PrepareStep [s]
+  bool placed_since_step_ = false;  // pose set while carried since then
   std::vector<int> saved_contype_, saved_conaffinity_;
 };
 
