@@ -172,8 +172,9 @@ TEST_F(FrameworkSimTest, DISABLED_HeldMugStaysWhereItWasGrabbed) {
   const double drift_mm = 1e3 * glm::length(mug_->Position() - p0);
   EXPECT_LT(drift_mm, 5.0);
   EXPECT_LT(palm_mm, 1.0);
-  std::printf("1 s hold: mug drift %.1f mm, palm error %.1f mm, axis %.1f deg\n",
-              drift_mm, palm_mm, axis_deg);
+  std::printf(
+      "1 s hold: mug drift %.1f mm, palm error %.1f mm, axis %.1f deg\n",
+      drift_mm, palm_mm, axis_deg);
 }
 
 TEST_F(FrameworkSimTest, CarriedMugFollowsTheAnimatedHand) {
@@ -185,26 +186,28 @@ TEST_F(FrameworkSimTest, CarriedMugFollowsTheAnimatedHand) {
   ASSERT_NE(carry, nullptr);
   constexpr double kFade_s = 0.3;  // = the IK overrides' blend-out
   world_->player(0).Play(*carry, kFade_s);
-  double follow = 0, lag = 0, still = 0, moved = 0;
+  double follow = 0, blending = 0, still = 0, moved = 0;
   const ik::Vec3 p0 = mug_->Position();
   for (int i = 0; i < 250; ++i) {
     world_->stepper().Step();
     EXPECT_TRUE(mug_->carried());
     // the sim keeps the mug exactly where the framework set it
     follow = std::max(follow, glm::length(mug_->Position() - object_->set_p));
-    // the palm on the contact: while the arm still moves, the hand moves
-    // on in stage 4 after the mug was placed in stage 3 (one step behind)
-    double& worst = i * dt() < kFade_s + 0.05 ? lag : still;
+    // the palm on the contact, also while the arm blends from the IK's
+    // grip into the clip (the stepper fades the overrides before the IK
+    // places the mug, so the hand does not move on after it)
+    double& worst = i * dt() < kFade_s + 0.05 ? blending : still;
     worst = std::max(worst, Contact(id).palm_error_m);
     moved = std::max(moved, glm::length(mug_->Position() - p0));
   }
   EXPECT_LT(follow, 1e-6);
+  EXPECT_LT(blending, 1e-6);
   EXPECT_LT(still, 1e-6);
   EXPECT_GT(moved, 0.05);  // the carry pose lifted it off the table
   std::printf(
       "carry: follows the set pose within %.1e m; palm-contact %.1e "
       "m (arm at rest), %.1e m (arm blending), mug moved %.3f m\n",
-      follow, still, lag, moved);
+      follow, still, blending, moved);
   RecordProperty("carry_follow_error_m", std::to_string(follow));
 }
 
@@ -278,23 +281,19 @@ TEST_F(FrameworkRelease, MugReleasedInTheIkStageLeavesWithThePalmsVelocity) {
   RecordProperty("release_velocity_error", std::to_string(err));
 }
 
-// Released between steps, the mug leaves from the pose of the last step
-// but with the velocity MujocoObject derived one step earlier (its
-// PrepareStep differences the carried pose before the IK moves it): it
-// matches the palm's velocity of the step before. KNOWN GAP: against the
-// palm's latest velocity the error is ~13 % at the throw's release point;
-// the fix belongs in MujocoObject::IKStopCarrying (difference the last set
-// pose) or an ik::Object velocity hand-over (see the report).
-TEST_F(FrameworkRelease, MugReleasedBetweenStepsLeavesWithTheLaggedVelocity) {
+// Released between steps (as a script does), the mug leaves from the pose
+// of the last step with the velocity of that last step: MujocoObject
+// differences the pose set after the step began (it used to hand over the
+// velocity it derived one step earlier, ~13 % off at the throw's release).
+TEST_F(FrameworkRelease, MugReleasedBetweenStepsLeavesWithThePalmsVelocity) {
   const Release r = Run(false);
-  const double lagged = r.Error(r.v_palm_before);
   const double latest = r.Error(r.v_palm_last);
-  EXPECT_LT(lagged, 0.01);
+  EXPECT_LT(latest, 0.01);
   std::printf(
-      "release between steps: palm %.2f m/s, error %.2f %% vs the "
-      "step before, %.2f %% vs the last step\n",
-      glm::length(r.v_palm_last), 100 * lagged, 100 * latest);
-  RecordProperty("release_velocity_error_latest", std::to_string(latest));
+      "release between steps: palm %.2f m/s, error %.2f %% vs the last "
+      "step, %.2f %% vs the step before\n",
+      glm::length(r.v_palm_last), 100 * latest, 100 * r.Error(r.v_palm_before));
+  RecordProperty("release_velocity_error", std::to_string(latest));
 }
 
 // KNOWN GAP (enable with --gtest_also_run_disabled_tests): with the arm
