@@ -74,10 +74,13 @@ struct RigKey {
 
 // True when `rig` has exactly the bits of `key`.
 inline bool SameRig(const RigKey& key, const ArmRig& rig) {
-  RigKey bits;
-  std::memcpy(bits.words, &rig, sizeof rig);
+  const char* bytes = reinterpret_cast<const char*>(&rig);
   std::uint64_t differ = 0;
-  for (int i = 0; i < kRigWords; ++i) differ |= key.words[i] ^ bits.words[i];
+  for (int i = 0; i < kRigWords; ++i) {
+    std::uint64_t word;
+    std::memcpy(&word, bytes + i * sizeof word, sizeof word);
+    differ |= word ^ key.words[i];
+  }
   return differ == 0;
 }
 
