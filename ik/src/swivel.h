@@ -70,7 +70,7 @@ struct WristSamples {
 // The smallest swivel in [kMinSwivelDeg, kMaxSwivelDeg] at which both
 // linearly interpolated wrist angles lie within the allowed deviation of the
 // functional position (extension deviations are measured the short way
-// round ±180°). The band (in units of the allowed deviation) is widened to
+// round ±180° at the middle of the range). The band (in units of the allowed deviation) is widened to
 // max(1, m + kBandMargin), m the smallest reachable larger-of-the-two
 // deviation: when no swivel is inside, the smallest swivel within
 // kBandMargin of the best compromise is taken. The margin keeps the choice
@@ -118,11 +118,18 @@ inline Double2 Wrap180(Double2 deg) {
 inline Lines NormalisedDeviations(const WristSamples& samples) {
   const Double2 at_min = {samples.ext_at_min, samples.ulnar_at_min};
   const Double2 at_max = {samples.ext_at_max, samples.ulnar_at_max};
-  // measured the shorter way round (an extension past ±180° wraps), so the
-  // deviation stays continuous when a sample wraps (a no-op for the ulnar
-  // deviation, which stays within ±90°)
-  const Double2 slope = Wrap180(at_max - at_min) * kInvAllowed;
-  return {Wrap180(at_min - kFunctional) * kInvAllowed, slope, 1 / slope};
+  // The angle goes the shorter way round from the sample at the low end to
+  // the one at the high end (an extension past ±180° wraps), and the
+  // deviation along that path is taken the short way round at the middle
+  // of the range: anchored at one end instead, it would flip from −180° to
+  // +180° (and the chosen swivel jump) as that end's sample passes the
+  // point opposite the functional position, while the rest of the range is
+  // well inside. (A no-op for the ulnar deviation, within ±90°.)
+  const Double2 step_deg = Wrap180(at_max - at_min);
+  const Double2 at0_deg =
+      Wrap180(at_min - kFunctional + 0.5 * step_deg) - 0.5 * step_deg;
+  const Double2 slope = step_deg * kInvAllowed;
+  return {at0_deg * kInvAllowed, slope, 1 / slope};
 }
 
 // t clamped to [0, 1] lane-wise; NaN (0 / 0) becomes 0.

@@ -73,9 +73,11 @@ double ExpectedSwivelDeg(const ArmIkJob& job, const ArmIkResult& r) {
       ComputeWristAngles(job.arm, job.rig, PoseAtSwivel(job, r, 25));
   const WristAngles hi =
       ComputeWristAngles(job.arm, job.rig, PoseAtSwivel(job, r, 100));
-  // extension deviation the short way round ±180°
-  const double ext_dev = std::remainder(lo.ext_deg - kExtDeg, 360);
+  // extension: from the low to the high end the short way round, the
+  // deviation taken the short way round ±180° at the middle of the range
   const double ext_step = std::remainder(hi.ext_deg - lo.ext_deg, 360);
+  const double ext_dev =
+      std::remainder(lo.ext_deg - kExtDeg + ext_step / 2, 360) - ext_step / 2;
   const auto f = [&](double t) {
     const double ulnar = lo.ulnar_deg + t * (hi.ulnar_deg - lo.ulnar_deg);
     return std::max(std::abs(ext_dev + t * ext_step) / kExtDevDeg,
