@@ -1,6 +1,7 @@
 #include "objik/sim/joint_controls.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace objik::sim {
 namespace {
@@ -37,6 +38,8 @@ JointControls::JointControls(const mjModel* m, int first_body, int last_body) {
                                       m->actuator_gear[6 * motor]);
     }
   }
+  ref_vel_.assign(driven_dofs_.size(), 0.0);
+  ref_acc_.assign(driven_dofs_.size(), 0.0);
 }
 
 void JointControls::CopyCharacterDofs(const double* from, double* to) const {
@@ -50,14 +53,47 @@ void JointControls::ZeroControls(mjData* d) const {
   }
 }
 
+void JointControls::UpdateReference(const mjModel* m, const mjData* d,
+                                    const double* target_qpos,
+                                    double* scratch) {
+  const double h = m->opt.timestep;
+  // one call per step: anything else (a reset, a first call) starts over
+  if (history_ > 0 && std::abs(d->time - prev_time_ - h) > 1e-6 * h) {
+    history_ = 0;
+  }
+  if (history_ == 0) {
+    std::fill(ref_vel_.begin(), ref_vel_.end(), 0.0);
+    std::fill(ref_acc_.begin(), ref_acc_.end(), 0.0);
+  } else {
+    mj_differentiatePos(m, scratch, h, prev_target_.data(), target_qpos);
+    for (size_t i = 0; i < driven_dofs_.size(); ++i) {
+      const double v =
+          std::clamp(scratch[driven_dofs_[i]], -kMaxFeedForwardSpeed_radps,
+                     kMaxFeedForwardSpeed_radps);
+      ref_acc_[i] = history_ < 2 ? 0.0
+                                 : std::clamp((v - ref_vel_[i]) / h,
+                                              -kMaxFeedForwardAccel_radps2,
+                                              kMaxFeedForwardAccel_radps2);
+      ref_vel_[i] = v;
+    }
+  }
+  prev_target_.assign(target_qpos, target_qpos + m->nq);
+  prev_time_ = d->time;
+  history_ = std::min(history_ + 1, 2);
+}
+
 void JointControls::TrackTarget(const mjModel* m, mjData* d,
-                                const double* target_qpos, double kp,
-                                double kd, double* scratch,
-                                double* acc) const {
+                                const double* target_qpos, double kp, double kd,
+                                double* scratch, double* acc) {
+  UpdateReference(m, d, target_qpos, scratch);
   // joint-space error, then the desired acceleration of every driven dof
   mj_differentiatePos(m, scratch, 1.0, d->qpos, target_qpos);
   std::fill(acc, acc + m->nv, 0.0);
-  for (int dof : driven_dofs_) acc[dof] = kp * scratch[dof] - kd * d->qvel[dof];
+  for (size_t i = 0; i < driven_dofs_.size(); ++i) {
+    const int dof = driven_dofs_[i];
+    acc[dof] =
+        ref_acc_[i] + kd * (ref_vel_[i] - d->qvel[dof]) + kp * scratch[dof];
+  }
   // torque = M acc + bias (gravity, Coriolis) + what the passive forces take
   // away; Euler treats joint damping D implicitly, (M + hD) qacc = f, so the
   // damping terms are h D acc + D qvel
@@ -69,7 +105,8 @@ void JointControls::TrackTarget(const mjModel* m, mjData* d,
     const double damping = m->dof_damping[dof];
     double torque = scratch[dof] + d->qfrc_bias[dof] +
                     damping * (h * acc[dof] + d->qvel[dof]);
-    if (m->jnt_type[joint] == mjJNT_HINGE || m->jnt_type[joint] == mjJNT_SLIDE) {
+    if (m->jnt_type[joint] == mjJNT_HINGE ||
+        m->jnt_type[joint] == mjJNT_SLIDE) {
       const int adr = m->jnt_qposadr[joint];
       torque += m->jnt_stiffness[joint] * (d->qpos[adr] - m->qpos_spring[adr]);
     }

@@ -9,6 +9,13 @@
 
 namespace objik::sim {
 
+// Bounds of the reference feed-forward taken from successive targets: a
+// target that jumps (a new pose, a branch switch of the IK) would ask for
+// jump/h velocity and jump/h² acceleration; beyond these the PD alone
+// closes the gap. A fast human arm moves its joints at up to ~20 rad/s.
+inline constexpr double kMaxFeedForwardSpeed_radps = 25;
+inline constexpr double kMaxFeedForwardAccel_radps2 = 1500;
+
 // The dofs of a body range [first_body, last_body] and their actuators.
 class JointControls {
  public:
@@ -22,19 +29,36 @@ class JointControls {
   void CopyCharacterDofs(const double* from, double* to) const;
   // Sets the range's motors and applied forces to zero.
   void ZeroControls(mjData* d) const;
-  // Tracks `target_qpos` (nq): desired acceleration kp·error − kd·qvel on
-  // the driven dofs, torque = M·acc + qfrc_bias (+ joint springs and the
-  // damping Euler applies implicitly, so qacc = acc exactly), written
-  // to the motors (clamped to ctrlrange) or qfrc_applied. Call between
-  // mj_step1 and mj_step2. `scratch` and `acc` are nv-sized work arrays.
+  // Tracks `target_qpos` (nq) with computed torque: desired acceleration
+  //   acc = a_ref + kd·(v_ref − qvel) + kp·(target − qpos)
+  // on the driven dofs, where v_ref and a_ref are the target's velocity
+  // and acceleration, differentiated from the targets of the previous calls
+  // (one call per physics step; bounded by kMaxFeedForward*; zero after a
+  // gap in d->time such as a reset). torque = M·acc + qfrc_bias (+ joint
+  // springs and the damping Euler applies implicitly, so qacc = acc
+  // exactly), written to the motors (clamped to ctrlrange) or qfrc_applied.
+  // Call between mj_step1 and mj_step2. `scratch` and `acc` are nv-sized
+  // work arrays.
   void TrackTarget(const mjModel* m, mjData* d, const double* target_qpos,
-                   double kp, double kd, double* scratch, double* acc) const;
+                   double kp, double kd, double* scratch, double* acc);
+  // Forgets the target history (the next call has no feed-forward).
+  void ResetFeedForward() { history_ = 0; }
 
  private:
-  std::vector<int> all_dofs_;      // every dof of the range
-  std::vector<int> driven_dofs_;   // all but free-joint dofs
-  std::vector<int> actuator_;      // per driven dof: motor id or -1
-  std::vector<double> gain_;       // per driven dof: force per unit ctrl
+  // v_ref, a_ref of the driven dofs from this step's target (history_).
+  void UpdateReference(const mjModel* m, const mjData* d,
+                       const double* target_qpos, double* scratch);
+
+  std::vector<int> all_dofs_;     // every dof of the range
+  std::vector<int> driven_dofs_;  // all but free-joint dofs
+  std::vector<int> actuator_;     // per driven dof: motor id or -1
+  std::vector<double> gain_;      // per driven dof: force per unit ctrl
+  // reference history
+  std::vector<double> prev_target_;  // (nq) target of the previous call
+  std::vector<double> ref_vel_;      // per driven dof: v_ref [rad/s]
+  std::vector<double> ref_acc_;      // per driven dof: a_ref [rad/s²]
+  double prev_time_ = 0;             // d->time of the previous call
+  int history_ = 0;  // previous calls usable: 0, 1 (v_ref), 2 (a_ref)
 };
 
 }  // namespace objik::sim

@@ -1,0 +1,77 @@
+// The computed-torque drive (joint_controls.h): a moving target is followed
+// without the PD's velocity lag 2ζ/ω, thanks to the feed-forward of the
+// target's velocity and acceleration; a gap in time drops the history.
+#include "objik/sim/joint_controls.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "mujoco_fixture.h"
+
+namespace objik::sim {
+namespace {
+
+using testing::MujocoTest;
+
+// One hinge arm with a plain motor, no gravity torque about the axis.
+constexpr char kHinge[] = R"(
+<mujoco>
+  <compiler autolimits="true"/>
+  <option timestep="0.002"/>
+  <worldbody>
+    <body name="arm">
+      <joint name="h" type="hinge" axis="0 0 1" damping="0.5"/>
+      <geom type="capsule" fromto="0 0 0 0.3 0 0" size="0.03" mass="1"/>
+    </body>
+  </worldbody>
+  <actuator><motor name="h" joint="h" gear="1" ctrlrange="-100 100"/></actuator>
+</mujoco>)";
+
+constexpr double kOmega = 2 * M_PI * 6;  // the humanoid's 6 Hz drive
+constexpr double kSpeed_radps = 2;       // the target's speed
+
+// Tracks a target ramping at kSpeed_radps for `seconds`; returns the final
+// lag of the joint behind the target [s].
+double RampLag(const mjModel* m, mjData* d, JointControls* controls,
+               double seconds) {
+  std::vector<double> target(m->nq), scratch(m->nv), acc(m->nv);
+  while (d->time < seconds) {
+    target[0] = kSpeed_radps * (d->time + m->opt.timestep);
+    mj_step1(m, d);
+    controls->TrackTarget(m, d, target.data(), kOmega * kOmega, 2 * kOmega,
+                          scratch.data(), acc.data());
+    mj_step2(m, d);
+  }
+  return (kSpeed_radps * d->time - d->qpos[0]) / kSpeed_radps;
+}
+
+TEST_F(MujocoTest, FollowsAMovingTargetWithoutThePdLag) {
+  Scene& scene = Load(kHinge);
+  JointControls controls(scene.model(), 1, 1);
+  const double lag = RampLag(scene.model(), scene.data(), &controls, 0.5);
+  // a PD alone lags 2ζ/ω = 53 ms; with the feed-forward under 2 steps
+  EXPECT_LT(std::abs(lag), 2 * scene.timestep()) << lag;
+  EXPECT_NEAR(scene.data()->qvel[0], kSpeed_radps, 1e-3);
+}
+
+TEST_F(MujocoTest, ForgetsTheTargetHistoryAfterAReset) {
+  Scene& scene = Load(kHinge);
+  const mjModel* m = scene.model();
+  mjData* d = scene.data();
+  JointControls controls(m, 1, 1);
+  RampLag(m, d, &controls, 0.2);
+  // after a reset the first step has no feed-forward: with the joint and
+  // the target at rest at 0 the drive asks for nothing
+  mj_resetData(m, d);
+  std::vector<double> target(m->nq, 0.0), scratch(m->nv), acc(m->nv);
+  mj_step1(m, d);
+  controls.TrackTarget(m, d, target.data(), kOmega * kOmega, 2 * kOmega,
+                       scratch.data(), acc.data());
+  EXPECT_EQ(acc[0], 0.0);
+  EXPECT_EQ(d->ctrl[0], 0.0);
+}
+
+}  // namespace
+}  // namespace objik::sim
