@@ -28,6 +28,33 @@ const char* CatchPhaseName(CatchPhase phase) {
   return "?";
 }
 
+ik::WristRange WristRangeOf(const sim::Scene& scene,
+                            const std::string& prefix) {
+  const mjModel* m = scene.model();
+  ik::WristRange w;
+  const auto range = [m](const std::string& name, double* lo, double* hi) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, name.c_str());
+    if (j < 0 || !m->jnt_limited[j]) return false;
+    *lo = m->jnt_range[2 * j] * 180 / M_PI;
+    *hi = m->jnt_range[2 * j + 1] * 180 / M_PI;
+    return true;
+  };
+  double lo = 0, hi = 0;
+  // extension is negative flexion
+  if (range(prefix + "wrist_flex", &lo, &hi)) {
+    w.ext_min_deg = -hi;
+    w.ext_max_deg = -lo;
+  }
+  if (range(prefix + "wrist_dev", &lo, &hi)) {
+    w.ulnar_min_deg = lo;
+    w.ulnar_max_deg = hi;
+  }
+  if (range(prefix + "forearm_twist", &lo, &hi)) {
+    w.twist_max_deg = std::min(-lo, hi);
+  }
+  return w;
+}
+
 Catcher::Catcher(sim::World* world, ik::Framework* framework,
                  const CatcherOptions& options)
     : world_(world), framework_(framework), options_(options) {
@@ -50,6 +77,8 @@ Catcher::Catcher(sim::World* world, ik::Framework* framework,
         ik::BuildArmOutputRig(*character_, skeleton_, arm);
   }
   envelope_ = sim::ShoulderEnvelope(world_->scene());
+  wrist_[0] = WristRangeOf(world_->scene(), "r_");
+  wrist_[1] = WristRangeOf(world_->scene(), "l_");
   log_.reserve(1024);
 }
 
@@ -99,6 +128,8 @@ ik::InterceptJob Catcher::Job(double t_now) const {
     a.upper_len = rig.bones.rig.upper_len;
     a.hand_len = rig.bones.rig.hand_len;
     a.hand_thickness = rig.bones.rig.hand_thickness;
+    a.rig = rig.bones.rig;
+    a.wrist = wrist_[i];
   }
   return job;
 }

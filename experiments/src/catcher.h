@@ -75,6 +75,11 @@ struct CatcherOptions {
   double give_up_s = 1.5;    // after release: stop watching [s]
 };
 
+// The wrist range of one arm from the scene's joints <prefix>wrist_flex
+// (+ = flexion), <prefix>wrist_dev (+ = ulnar) and <prefix>forearm_twist
+// (±, the smaller side); a missing or unlimited joint is unlimited.
+ik::WristRange WristRangeOf(const sim::Scene& scene, const std::string& prefix);
+
 // Where the catcher is in one throw.
 enum class CatchPhase {
   kIdle,      // no throw
@@ -137,6 +142,7 @@ class Catcher {
   ik::Skeleton skeleton_;
   ik::ArmOutputRig rigs_[2];
   sim::ReachEnvelope envelope_;
+  ik::WristRange wrist_[2];  // right, left
   std::unique_ptr<sim::ObjectObserver> observer_;
   std::unique_ptr<ProxyObject> proxy_;
   sim::MujocoObject* object_ = nullptr;

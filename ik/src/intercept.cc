@@ -40,13 +40,40 @@ double Clearance(const InterceptArm& a, const InterceptOptions& o,
   return std::min(inside, ahead);
 }
 
-// The grip with the palm facing the incoming object best, at the predicted
-// state; false when no primitive can be grasped.
+// Wrist angles of the grip beyond the arm's range shrunk by `margin_deg`
+// [deg] (0 without a rig; 180 when the arm cannot reach the wrist target).
+double GripWristExcess(const InterceptArm& a, double margin_deg,
+                       const GraspResult& g) {
+  if (!(a.rig.fore_len > 0)) return 0;
+  WristRange range = a.wrist;
+  range.ext_min_deg += margin_deg;
+  range.ext_max_deg -= margin_deg;
+  range.ulnar_min_deg += margin_deg;
+  range.ulnar_max_deg -= margin_deg;
+  range.twist_max_deg -= margin_deg;
+  ArmIkJob ik;
+  ik.arm = a.arm;
+  ik.axes = a.axes;
+  ik.p_WS = a.p_WS;
+  ik.p_WT = g.p_WT;
+  ik.hand_long_W = g.hand_long_W;
+  ik.hand_back_W = g.hand_back_W;
+  ik.rig = a.rig;
+  const ArmIkResult r = ik.Run();
+  if (r.status != IkStatus::kOk || !r.reached) return 180;
+  return WristExcessDeg(range, r.wrist_ext_deg, r.wrist_ulnar_deg,
+                        r.wrist_twist_deg);
+}
+
+// The grip with the palm facing the incoming object best among those the
+// wrist can take, at the predicted state; false when no primitive can be
+// grasped (plan->wrist_excess_deg: the smallest excess seen).
 bool BestGrip(const InterceptJob& job, const InterceptArm& a,
               const TrajectoryState& s, InterceptPlan* plan) {
   const double speed = glm::length(s.v_WO);
   const Vec3 incoming = speed > 1e-9 ? s.v_WO / speed : -a.axes.forward;
   bool found = false;
+  plan->wrist_excess_deg = 1e9;
   for (size_t i = 0; i < job.primitives->size(); ++i) {
     GraspJob g;
     g.primitive = (*job.primitives)[i];
@@ -60,6 +87,9 @@ bool BestGrip(const InterceptJob& job, const InterceptArm& a,
     g.hand_thickness = a.hand_thickness;
     const GraspResult r = g.Run();
     if (r.status != IkStatus::kOk) continue;
+    const double excess = GripWristExcess(a, job.options.wrist_margin_deg, r);
+    plan->wrist_excess_deg = std::min(plan->wrist_excess_deg, excess);
+    if (excess > 0) continue;
     // the palm normal is −back; the object comes from −incoming
     const double cos = glm::dot(r.hand_back_W, incoming);
     if (!found || cos > plan->approach_cos) {
@@ -73,6 +103,16 @@ bool BestGrip(const InterceptJob& job, const InterceptArm& a,
 }
 
 }  // namespace
+
+double WristExcessDeg(const WristRange& range, double ext_deg, double ulnar_deg,
+                      double twist_deg) {
+  const auto outside = [](double v, double lo, double hi) {
+    return std::max({lo - v, v - hi, 0.0});
+  };
+  return std::max({outside(ext_deg, range.ext_min_deg, range.ext_max_deg),
+                   outside(ulnar_deg, range.ulnar_min_deg, range.ulnar_max_deg),
+                   outside(std::abs(twist_deg), -1, range.twist_max_deg)});
+}
 
 double CatchSchedule::Sigma(double t, double* rate, double* accel) const {
   double s = 0, r = 0, a = 0;

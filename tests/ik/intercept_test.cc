@@ -7,6 +7,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "arm_ik_test_rig.h"
 #include "objik/ik/reach_motion.h"
 
 namespace objik::ik {
@@ -168,6 +169,47 @@ TEST(InterceptJob, RefusesAGripWhoseBackOfHandFacesTheIncomingObject) {
   EXPECT_GE(plan.margin_m, 0);
   EXPECT_GE(plan.time_slack_s, 0);
   EXPECT_LT(plan.approach_cos, InterceptOptions().min_approach_cos);
+}
+
+TEST(WristExcessDeg, IsZeroInsideAndTheLargestOvershootOutside) {
+  WristRange r;
+  r.ext_min_deg = -80;
+  r.ext_max_deg = 70;
+  r.ulnar_min_deg = -20;
+  r.ulnar_max_deg = 35;
+  r.twist_max_deg = 85;
+  EXPECT_EQ(WristExcessDeg(r, 0, 0, 0), 0);
+  EXPECT_EQ(WristExcessDeg(r, 70, -20, -85), 0);
+  EXPECT_DOUBLE_EQ(WristExcessDeg(r, 75, 0, 0), 5);
+  EXPECT_DOUBLE_EQ(WristExcessDeg(r, 0, -30, 90), 10);
+  EXPECT_DOUBLE_EQ(WristExcessDeg(r, 0, 0, -100), 15);
+}
+
+// With the arm's rig given, a grip counts only when the analytic arm IK
+// takes it with the wrist inside its range: the same lob is caught with an
+// unlimited wrist and refused with a wrist that cannot bend at all.
+TEST(InterceptJob, RefusesAGripTheWristCannotTake) {
+  const TrajectoryFit fit =
+      FlightThrough(Vec3(2.2, -0.2, 1.6), Vec3(0.35, -0.2, 1.35), 1.1);
+  const std::vector<Primitive> ball = Ball();
+  InterceptJob job = JobFor(&fit, &ball);
+  job.options.min_approach_cos = -1;
+  job.arms[0].rig = testing::RightArmRig(0);
+  job.arms[0].p_WS = testing::RightShoulder();
+  job.arms[0].reach.centre_W = job.arms[0].p_WS;
+  job.arms[0].axes = testing::CanonicalAxes();
+  const InterceptPlan free_wrist = job.Run();
+  ASSERT_TRUE(free_wrist.ok());
+  EXPECT_EQ(free_wrist.wrist_excess_deg, 0);
+  WristRange rigid;
+  rigid.ext_min_deg = rigid.ext_max_deg = 0;
+  rigid.ulnar_min_deg = rigid.ulnar_max_deg = 0;
+  rigid.twist_max_deg = 0;
+  job.arms[0].wrist = rigid;
+  job.options.wrist_margin_deg = 0;
+  const InterceptPlan refused = job.Run();
+  EXPECT_FALSE(refused.ok());
+  EXPECT_GT(refused.wrist_excess_deg, 0);
 }
 
 TEST(InterceptJob, RejectsInvalidInput) {

@@ -24,6 +24,7 @@
 #include <array>
 #include <vector>
 
+#include "objik/ik/arm_ik.h"
 #include "objik/ik/body_axes.h"
 #include "objik/ik/primitive.h"
 #include "objik/ik/trajectory.h"
@@ -70,6 +71,18 @@ double MinGrabDuration(double distance_m,
                        double peak_speed_mps = kCatchPeakSpeed_mps,
                        double min_s = kMinCatchGrab_s);
 
+// The wrist angles an arm's joints allow, in ComputeWristAngles'
+// conventions (arm_ik.h) [deg]. Default: unlimited.
+struct WristRange {
+  double ext_min_deg = -180, ext_max_deg = 180;      // extension (+)
+  double ulnar_min_deg = -180, ulnar_max_deg = 180;  // ulnar deviation (+)
+  double twist_max_deg = 180;                        // |twist|
+};
+
+// How far wrist angles lie outside a range (0 inside) [deg].
+double WristExcessDeg(const WristRange& range, double ext_deg, double ulnar_deg,
+                      double twist_deg);
+
 // One arm as the interception sees it (world frame).
 struct InterceptArm {
   Arm arm = Arm::kRight;      // kRight or kLeft
@@ -80,6 +93,11 @@ struct InterceptArm {
   double upper_len = 0;       // [m] > 0 (GraspJob)
   double hand_len = 0;        // [m] > 0
   double hand_thickness = 0;  // [m] >= 0
+  // With rig.fore_len > 0, a grip counts only when the arm IK (analytic)
+  // reaches its wrist target with wrist angles inside `wrist` (a grip the
+  // joints cannot take puts the palm far off the contact).
+  ArmRig rig;
+  WristRange wrist;
 };
 
 // Tuning of the interception choice.
@@ -92,6 +110,7 @@ struct InterceptOptions {
   double margin_m = 0.01;       // corridor this far inside the sphere
   double min_forward_m = 0.10;  // corridor this far in front of the shoulder
   double min_approach_cos = -0.3;  // cos(palm normal, −incoming direction)
+  double wrist_margin_deg = 5;     // wrist angles this far inside WristRange
   double step_s = 0.01;         // spacing of the candidate catch times [s]
   double horizon_s = 1.5;       // candidates up to now + horizon [s]
   double corridor_step_s = 0.01;  // corridor sampling in σ [s]
@@ -116,8 +135,9 @@ struct InterceptPlan {
   Vec3 p_WC_catch{0.0};  // contact point at t_catch [m]
   double margin_m = -1;  // smallest corridor clearance (>= 0 feasible) [m]
   double approach_cos = -1;  // palm normal vs incoming direction
-  double time_slack_s = -1;  // grab_s − MinGrabDuration [s]
-  double peak_accel_mps2 = 0;  // along the corridor's ramp
+  double wrist_excess_deg = 0;  // grip's wrist angles beyond the range
+  double time_slack_s = -1;     // grab_s − MinGrabDuration [s]
+  double peak_accel_mps2 = 0;   // along the corridor's ramp
 
   // True when every condition holds (margin, time, acceleration, grip).
   bool ok() const { return status == InterceptStatus::kOk; }
