@@ -36,12 +36,11 @@ CatcherOptions CatcherFor(const RunConfig& config, sim::World* world) {
   o.observer.rate_hz = config.obs_rate_hz;
   o.observer.latency_ms = config.latency_ms;
   o.sigma_m = 1e-3 * config.obs_noise_mm;
-  if (config.drive_mode() == sim::DriveMode::kDynamic &&
-      !world->characters().empty()) {
-    // the PD's velocity lag 2ζ/ω (mujoco_character.h TrackingGains)
-    const sim::TrackingGains& g = world->characters()[0]->gains();
-    o.lead_s = 2 * g.damping_ratio / (2 * M_PI * g.frequency_hz);
-  }
+  // dynamic mode: the joint drive feeds the target's velocity and
+  // acceleration forward (joint_controls.h), so the arm follows a moving
+  // target with under a step of lag and the proxy needs no lead
+  (void)world;
+  o.lead_s = 0;
   return o;
 }
 
@@ -55,8 +54,10 @@ void AddRow(const CatchTrialResult& r, CsvTable* table) {
                  Flag(r.held), r.thrown.catchable ? Flag(r.held) : NAN,
                  r.reaction_ms, r.catch_after_s, r.grab_s,
                  static_cast<int64_t>(r.arm), static_cast<int64_t>(r.primitive),
-                 r.margin_mm, r.palm_err_mm, r.rel_speed_mps,
-                 r.rel_speed_contact_mps, r.deflection_mm, r.hold_err_mm_max,
+                 r.margin_mm, r.approach_cos, r.palm_err_mm, r.rel_speed_mps,
+                 r.rel_speed_contact_mps, r.deflection_mm, r.proxy_err_mm,
+                 r.axis_err_deg, r.touch_before_ms, r.touched,
+                 r.hold_err_mm_max,
                  r.pred_err_300ms_mm, r.end_phase});
 }
 
@@ -147,8 +148,10 @@ class CatchExperiment final : public Experiment {
         {"throw", "object", "catchable", "flight_s", "speed_mps",
          "clearance_mm", "attempted", "aborted", "closed", "caught", "held",
          "success", "reaction_ms", "catch_after_s", "grab_s", "arm",
-         "primitive", "margin_mm", "palm_err_mm", "rel_speed_mps",
-         "rel_speed_contact_mps", "deflection_mm", "hold_err_mm_max",
+         "primitive", "margin_mm", "approach_cos", "palm_err_mm",
+         "rel_speed_mps", "rel_speed_contact_mps", "deflection_mm",
+         "proxy_err_mm", "axis_err_deg", "touch_before_ms", "touched",
+         "hold_err_mm_max",
          "pred_err_300ms_mm", "end_phase"});
     CsvTable* paths = sink->AddTable(
         {"throw", "t_s", "actual_x_m", "actual_z_m", "predicted_x_m",

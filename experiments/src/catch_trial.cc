@@ -16,6 +16,8 @@ struct CatchTrials::Judge {
   double t_caught = -1;
   bool hold_failed = false;
   double hold_err_max_m = 0;
+  double t_touch = NAN;   // first contact of the object with the character
+  double t_closed = NAN;  // the closing
 };
 
 namespace {
@@ -29,6 +31,20 @@ void FreeVelocity(const sim::Scene& scene, int body, ik::Vec3* v_W,
   *v_W = ik::Vec3(d->qvel[dof], d->qvel[dof + 1], d->qvel[dof + 2]);
   const ik::Quat q = sim::ToQuat(d->xquat + 4 * body);
   *w_W = q * ik::Vec3(d->qvel[dof + 3], d->qvel[dof + 4], d->qvel[dof + 5]);
+}
+
+// The first character body (of character 0) in contact with `body`, or -1.
+int TouchingCharacterBody(sim::World& world, int body) {
+  const mjModel* m = world.scene().model();
+  const mjData* d = world.scene().data();
+  const sim::MujocoCharacter& c = *world.characters()[0];
+  for (int i = 0; i < d->ncon; ++i) {
+    const int b1 = m->geom_bodyid[d->contact[i].geom1];
+    const int b2 = m->geom_bodyid[d->contact[i].geom2];
+    const int other = b1 == body ? b2 : (b2 == body ? b1 : -1);
+    if (other >= 0 && c.BoneOfBody(other) != ik::kNoBone) return other;
+  }
+  return -1;
 }
 
 }  // namespace
@@ -63,6 +79,8 @@ void CatchTrials::Close(Judge* judge, double t_release, CatchTrialResult* r) {
   FreeVelocity(world_->scene(), r->thrown.body, &v_WO, &w_W);
   const ik::Vec3 v_palm = (judge->palm - judge->palm_prev) / judge->dt;
   r->palm_err_mm = 1e3 * glm::length(c.p_W_palm - p_WC);
+  r->proxy_err_mm = 1e3 * c.palm_error_m;
+  r->axis_err_deg = c.axis_error_deg;
   const double t = world_->stepper().time();
   r->deflection_mm =
       1e3 * glm::length(p_WO - thrower_.PathOf(r->thrown, t_release)
@@ -142,7 +160,19 @@ CatchTrialResult CatchTrials::RunNext(
       judge.palm_prev = judge.palm;
       if (!info.contacts.empty()) judge.palm = info.contacts[0].p_W_palm;
     }
-    if (phase == CatchPhase::kClosed) Close(&judge, t_release, &r);
+    if (std::isnan(judge.t_touch) &&
+        (phase == CatchPhase::kReaching || phase == CatchPhase::kClosed ||
+         phase == CatchPhase::kWatching)) {
+      const int touched = TouchingCharacterBody(*world_, r.thrown.body);
+      if (touched >= 0) {
+        judge.t_touch = t;
+        r.touched = world_->scene().BodyName(touched);
+      }
+    }
+    if (phase == CatchPhase::kClosed) {
+      judge.t_closed = t;
+      Close(&judge, t_release, &r);
+    }
     if (catcher_->phase() == CatchPhase::kHolding && t > judge.t_caught) {
       Hold(&judge, &r);
     }
@@ -184,6 +214,11 @@ CatchTrialResult CatchTrials::RunNext(
   r.held = r.caught && !judge.hold_failed &&
            stepper.time() >= judge.t_caught + kHold_s - 1e-9;
   if (r.caught) r.hold_err_mm_max = 1e3 * judge.hold_err_max_m;
+  if (!std::isnan(judge.t_touch)) {
+    const double t_ref =
+        std::isnan(judge.t_closed) ? stepper.time() : judge.t_closed;
+    r.touch_before_ms = 1e3 * (t_ref - judge.t_touch);
+  }
   if (r.attempted) {
     const ik::InterceptPlan& plan = catcher_->plan();
     r.reaction_ms = 1e3 * (catcher_->commit_time() - t_release);
@@ -192,6 +227,7 @@ CatchTrialResult CatchTrials::RunNext(
     r.arm = plan.arm;
     r.primitive = plan.primitive;
     r.margin_mm = 1e3 * plan.margin_m;
+    r.approach_cos = plan.approach_cos;
   }
   PredictionError(*catcher_, t_release, &r);
   catcher_->EndThrow();

@@ -48,11 +48,18 @@ struct CatchTrialResult {
   int arm = -1;                 // 0 right, 1 left
   int primitive = -1;
   double margin_mm = NAN;       // corridor margin of the committed plan
+  double approach_cos = NAN;    // its palm normal vs the incoming object
   double palm_err_mm = NAN;     // palm vs object contact at the closing
   double rel_speed_mps = NAN;   // palm vs object velocity at the closing
   double rel_speed_contact_mps = NAN;  // vs the contact point's velocity
   double deflection_mm = NAN;   // object off its free flight at the closing
                                 // (it touched the hand or arm before)
+  double proxy_err_mm = NAN;  // palm vs the proxy's contact at the closing
+                              // (the arm's own tracking error)
+  double axis_err_deg = NAN;  // hand axes vs the proxy's contact frame
+  double touch_before_ms = NAN;  // the object first touched the character
+                                 // this long before the closing (or the end)
+  std::string touched;           // the character body it touched first
   double hold_err_mm_max = NAN;  // palm vs contact while holding
   double pred_err_300ms_mm = NAN;  // catch point predicted after 300 ms
   ik::BallisticPath fit300;        // the path fitted after 300 ms

@@ -23,11 +23,11 @@ std::unique_ptr<sim::World> DynamicCatchWorld() {
                           options);
 }
 
+// The run's catcher (catch_experiment.cc): no lead, the joint drive's
+// feed-forward follows the moving target.
 CatcherOptions DynamicCatcher(sim::World* world) {
-  CatcherOptions o;
-  const sim::TrackingGains& g = world->characters()[0]->gains();
-  o.lead_s = 2 * g.damping_ratio / (2 * M_PI * g.frequency_hz);
-  return o;
+  (void)world;
+  return CatcherOptions{};
 }
 
 // Seed 1's throws 0-2 (as in the baseline): 0 is catchable but refused
