@@ -59,8 +59,9 @@ TEST(CatchTrials, GoesForACatchableThrowAndJudgesTheClosing) {
 }
 
 // The target for this throw: caught and held in dynamic mode. Not
-// met yet (the dynamic arm lags the 100+ m/s² ramp and the object touches
-// the closing fingers first); run with --gtest_also_run_disabled_tests.
+// met yet: the arm now follows the proxy (3.5 mm, 1.2°, 0.48 m/s at the
+// closing), but the bottle touches the index finger 72 ms before it and is
+// knocked 68 mm off its path; run with --gtest_also_run_disabled_tests.
 TEST(CatchTrials, DISABLED_CatchesAndHoldsOneThrowInDynamicMode) {
   std::unique_ptr<sim::World> world = DynamicCatchWorld();
   CatchTrials trials(world.get(), sim::ThrowOptions{}, 1,
