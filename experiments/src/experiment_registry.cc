@@ -153,15 +153,17 @@ void ResultSink::ReportProgress(std::int64_t done, std::int64_t total) {
 
 void SetTimingMetrics(const std::vector<sim::StepTiming>& timings,
                       OrderedMap<double>* metrics) {
-  std::vector<double> step, physics, ik;
+  std::vector<double> step, physics, ik, kinematics;
   for (const sim::StepTiming& timing : timings) {
     step.push_back(timing.total_us);
     physics.push_back(timing.physics_us);
     ik.push_back(timing.ik_us);
+    kinematics.push_back(timing.kinematics_us);
   }
   metrics->Set("step_us_p50", Percentile(step, 50));
   metrics->Set("physics_us_p50", Percentile(physics, 50));
   metrics->Set("ik_us_p50", Percentile(ik, 50));
+  metrics->Set("kinematics_us_p50", Percentile(kinematics, 50));
 }
 
 }  // namespace objik::exp

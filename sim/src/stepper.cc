@@ -47,7 +47,6 @@ void Stepper::UpdateIk(double dt) {
   for (Driven& driven : characters_) driven.character->BeginIkFrame(dt);
   if (ik_update_) ik_update_(dt);
   for (Driven& driven : characters_) driven.character->EndIkFrame();
-  scene_->RefreshPoses();
 }
 
 void Stepper::Step() {
@@ -61,6 +60,9 @@ void Stepper::Step() {
   const Clock::time_point ik = Clock::now();
   UpdateIk(dt);
   timing_.ik_us = MicrosSince(ik);
+  const Clock::time_point kinematics = Clock::now();
+  scene_->RefreshPoses();  // the final pose, as readers of mjData expect
+  timing_.kinematics_us = MicrosSince(kinematics);
   timing_.total_us = MicrosSince(start);
 }
 

@@ -127,7 +127,7 @@ TEST(RunExperiments, WritesCsvSummaryAndReport) {
     keys.push_back(entry.first);
   EXPECT_EQ(keys, (std::vector<std::string>{"object_z_max", "unmeasured",
                                             "step_us_p50", "physics_us_p50",
-                                            "ik_us_p50"}));
+                                            "ik_us_p50", "kinematics_us_p50"}));
   EXPECT_GT(*summary.metrics.Find("step_us_p50"), 0);
   EXPECT_NE(Read(out / "reach.summary.json").find("\"unmeasured\": null"),
             std::string::npos);

@@ -17,7 +17,8 @@
 //                     and object poses;
 //   4. bones applied  the target is composed from the animation and the
 //                     overrides; kinematic: qpos already holds it; dynamic:
-//                     tracked from the next step on.
+//                     tracked from the next step on; mj_kinematics makes
+//                     the final pose current (timed apart from the IK).
 //
 // Nothing moves a kinematic character between stage 3's reads and the end of
 // the step, so an object the IK places in a hand (CARRY) is where that hand
@@ -39,7 +40,9 @@ namespace objik::sim {
 struct StepTiming {
   double animation_us = 0;
   double physics_us = 0;
-  double ik_us = 0;
+  double ik_us = 0;          // the IK update and writing its bones to qpos
+  double kinematics_us = 0;  // forward kinematics of the step's final pose
+                             // (mj_kinematics, for whoever reads the poses)
   double total_us = 0;
 };
 
