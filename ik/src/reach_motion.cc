@@ -280,13 +280,7 @@ double ReachMotion::ArmProgress(double t) const {
   if (timing_.arm_end < kTinyTime_s) return 1;
   const double s = MinimumJerk(t / timing_.arm_end);
   if (path_.q.empty()) return s;
-  // q = lambda^-1(s), piecewise linear between the samples
-  const std::vector<double>& L = path_.lambda;
-  const size_t j = std::clamp<size_t>(
-      std::upper_bound(L.begin(), L.end(), s) - L.begin(), 1, L.size() - 1);
-  const double span = L[j] - L[j - 1];
-  const double u = span > 0 ? std::clamp((s - L[j - 1]) / span, 0.0, 1.0) : 1;
-  return path_.q[j - 1] + u * (path_.q[j] - path_.q[j - 1]);
+  return ProgressAt(path_, s);
 }
 
 const SlotRotations& ReachMotion::Evaluate(double t) {

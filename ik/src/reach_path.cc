@@ -48,7 +48,38 @@ std::array<double, 3> NominalSplit(const ArmOutputRig& rig,
   return {share[0] / total, (share[0] + share[1]) / total, 1.0};
 }
 
+// dq/dλ at sample j of a path (both strictly increasing), monotone cubic
+// Hermite (Fritsch–Butland): the weighted harmonic mean of the slopes on
+// either side, one-sided at the ends.
+double ProgressTangent(const PalmPath& path, size_t j) {
+  const std::vector<double>& L = path.lambda;
+  const std::vector<double>& Q = path.q;
+  const auto slope = [&](size_t k) {  // on [k, k + 1]
+    return (Q[k + 1] - Q[k]) / (L[k + 1] - L[k]);
+  };
+  if (j == 0) return slope(0);
+  if (j + 1 == L.size()) return slope(j - 1);
+  const double h0 = L[j] - L[j - 1], h1 = L[j + 1] - L[j];
+  const double w0 = 2 * h1 + h0, w1 = h1 + 2 * h0;
+  return (w0 + w1) / (w0 / slope(j - 1) + w1 / slope(j));
+}
+
 }  // namespace
+
+double ProgressAt(const PalmPath& path, double s) {
+  const std::vector<double>& L = path.lambda;
+  const std::vector<double>& Q = path.q;
+  if (L.size() < 2) return s;
+  const size_t j = std::clamp<size_t>(
+      std::upper_bound(L.begin(), L.end(), s) - L.begin(), 1, L.size() - 1);
+  const double h = L[j] - L[j - 1];
+  const double u = std::clamp((s - L[j - 1]) / h, 0.0, 1.0);
+  // cubic Hermite on [j − 1, j]
+  const double u2 = u * u, u3 = u2 * u;
+  return (2 * u3 - 3 * u2 + 1) * Q[j - 1] +
+         (u3 - 2 * u2 + u) * h * ProgressTangent(path, j - 1) +
+         (-2 * u3 + 3 * u2) * Q[j] + (u3 - u2) * h * ProgressTangent(path, j);
+}
 
 void ReachMotion::StartAlongPalmPath(const ArmOutputRig& rig,
                                      const SlotRotations& current,

@@ -242,3 +242,44 @@ TEST(ReachMotion, ThesisRulesRecomputeLessThanEveryFrameUnderBreathing) {
 
 }  // namespace
 }  // namespace objik::ik
+
+namespace objik::ik {
+namespace {
+
+// A path whose palm progress runs unevenly along q (fast, then slow).
+PalmPath UnevenPath() {
+  PalmPath path;
+  for (int j = 0; j <= 12; ++j) {
+    const double q = j / 12.0;
+    path.q.push_back(q);
+    path.lambda.push_back(q < 0.5 ? 1.4 * q : 0.7 + 0.6 * (q - 0.5));
+  }
+  return path;
+}
+
+TEST(ProgressAt, PassesThroughTheSamplesAndNeverTurnsBack) {
+  const PalmPath path = UnevenPath();
+  for (size_t j = 0; j < path.q.size(); ++j) {
+    EXPECT_NEAR(ProgressAt(path, path.lambda[j]), path.q[j], 1e-12) << j;
+  }
+  double last = -1;
+  for (int i = 0; i <= 10000; ++i) {
+    const double q = ProgressAt(path, i / 10000.0);
+    EXPECT_GE(q, last) << i;
+    last = q;
+  }
+}
+
+TEST(ProgressAt, HasNoKinkAtASample) {
+  const PalmPath path = UnevenPath();
+  constexpr double kH = 1e-7;
+  for (size_t j = 1; j + 1 < path.q.size(); ++j) {
+    const double s = path.lambda[j];
+    const double left = (ProgressAt(path, s) - ProgressAt(path, s - kH)) / kH;
+    const double right = (ProgressAt(path, s + kH) - ProgressAt(path, s)) / kH;
+    EXPECT_NEAR(left, right, 1e-4) << j;
+  }
+}
+
+}  // namespace
+}  // namespace objik::ik

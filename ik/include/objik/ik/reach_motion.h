@@ -76,7 +76,7 @@ ReachTiming PlanReachTiming(double duration,
 // (a wrist twist at the end) still take time.
 inline constexpr double kEvenProgressShare = 0.05;
 // Samples of the palm path per phase.
-inline constexpr int kPalmPathSamples = 32;
+inline constexpr int kPalmPathSamples = 96;
 // No phase gets less than this share of the nominal progress.
 inline constexpr double kMinPhaseShare = 0.1;
 
@@ -102,6 +102,12 @@ struct PalmPath {
 PalmPath SamplePalmPath(const ArmOutputRig& rig, const SlotRotations& current,
                         const ReachKeys& keys, const Vec3& p_WS,
                         const Quat& R_W_parent);
+
+// The nominal progress q at palm progress s ∈ [0, 1] along `path`: the
+// inverse of its lambda(q) by monotone cubic Hermite interpolation of the
+// samples (continuous in slope, so the palm's speed has no kink at a
+// sample; increasing, so the palm never turns back).
+double ProgressAt(const PalmPath& path, double s);
 
 // Phase ends for a GRAB of `duration` along `path`: the times at which the
 // minimum-jerk progress over the arm's time reaches each phase's lambda.
