@@ -265,11 +265,13 @@ void FlexAndAcross(const ArmIkJob& job, const AnalyticRig& rig,
 // range, all four angles at once) and the across-the-body swivel.
 double ChooseSwivel(const WristOnCircle& wrist, double across_swivel_deg) {
   const Lanes3 l = NeutralAt(wrist, wrist.h, kCosSampled, kSinSampled);
-  const Double2 l_xy = Sqrt(l.x * l.x + l.y * l.y);
-  // extension at min, max; ulnar deviation at min, max
+  const Double2 xx = l.x * l.x, xy2 = xx + l.y * l.y;
+  // extension at min, max; ulnar deviation at min, max (atan2 of l.z and
+  // |(l.x, l.y)|, from its square)
+  const Double4 y = {l.y[0], l.y[1], l.z[0], l.z[1]};
+  const Double4 x2 = {xx[0], xx[1], xy2[0], xy2[1]};
   Double4 rad;
-  FastAtan2(Double4{l.y[0], l.y[1], l.z[0], l.z[1]},
-            Double4{l.x[0], l.x[1], l_xy[0], l_xy[1]}, &rad);
+  FastAtan2FromSquares(y * y, x2, y, Double4{l.x[0], l.x[1], 1, 1}, &rad);
   const Double4 deg = rad * kRadToDeg;
   WristSamples samples;
   samples.ext_at_min = deg[0];
@@ -340,9 +342,10 @@ void FillResult(const ArmIkJob& job, const AnalyticRig& rig, const Elbow& elbow,
   double sin_t, cos_t;
   TwistSinCos(wrist.side, l, b, &sin_t, &cos_t);
   // extension, ulnar deviation, twist
+  const Double4 y = {l.y, l.z, sin_t, 0};
+  const Double4 x2 = {l.x * l.x, l.x * l.x + l.y * l.y, cos_t * cos_t, 1};
   Double4 rad;
-  FastAtan2(Double4{l.y, l.z, sin_t, 0},
-            Double4{l.x, std::sqrt(l.x * l.x + l.y * l.y), cos_t, 1}, &rad);
+  FastAtan2FromSquares(y * y, x2, y, Double4{l.x, 1, cos_t, 1}, &rad);
   const Double4 deg = rad * kRadToDeg;
   result->wrist_ext_deg = deg[0];
   result->wrist_ulnar_deg = deg[1];
@@ -351,10 +354,12 @@ void FillResult(const ArmIkJob& job, const AnalyticRig& rig, const Elbow& elbow,
 
 }  // namespace
 
-// Compiled twice, for AVX (a Double4 in one register) and for the baseline
-// instruction set, chosen when the program loads; the same operations in
-// the same order, so the same results (no fused multiply-add in either).
-__attribute__((target_clones("avx", "default"), flatten)) ArmIkResult
+// Compiled twice, for x86-64-v3 (AVX2 and fused multiply-add: a Double4 in
+// one register, a·b + c in one rounding) and for the baseline instruction
+// set, chosen when the program loads. The two agree to a few ulp; a given
+// build on a given CPU kind always gives the same bits (as glibc's libm,
+// which also picks FMA variants at load time).
+__attribute__((target_clones("arch=x86-64-v3", "default"), flatten)) ArmIkResult
 SolveAnalytic(const ArmIkJob& job) {
   ArmIkResult result;
   const AnalyticRig& rig = AnalyticRigOf(job.rig);

@@ -44,27 +44,15 @@ namespace fast_atan2_detail {
 
 constexpr double kTiny = 4.9406564584124654e-324;  // denorm_min
 
-// atan2 lane-wise: a degree-35 odd minimax-like polynomial (Chebyshev fit
-// of atan(√s)/√s on s ∈ [0, 1]) after reduction to the first octant. The
-// same operations in the same order for double, Double2 and Double4, so a
-// lane equals the single result bit for bit.
+// atan(r) / r as a polynomial in s = r², r ∈ [0, 1]: degree 17 in s (a
+// degree-35 odd polynomial in r, Chebyshev fit of atan(√s)/√s on [0, 1]),
+// by Estrin's scheme: pairs, then pairs of pairs, … (a short dependency
+// chain: the arm IK waits on these).
 template <typename T>
-__attribute__((always_inline)) inline void FastAtan2Core(const T& y, const T& x,
-                                                         T* angle) {
-  T ax, ay, big, small;
-  AbsOf(x, &ax);
-  AbsOf(y, &ay);
-  // tan of the octant angle; both zero gives 0 / denorm_min = 0
-  MaxOf(ax, ay, &big);
-  MaxOf(big, T{} + kTiny, &big);
-  MinOf(ax, ay, &small);
-  const T r = small / big;
-  const T s = r * r;
+__attribute__((always_inline)) inline void AtanOverR(const T& s, T* poly) {
   const T s2 = s * s;
   const T s4 = s2 * s2;
   const T s8 = s4 * s4;
-  // the polynomial in s by Estrin's scheme: pairs, then pairs of pairs, …
-  // (a short dependency chain: the arm IK waits on these)
   const T p01 = 0.9999999999999974 + s * -0.33333333333230764;
   const T p23 = 0.19999999990831438 + s * -0.14285713932904778;
   const T p45 = 0.11111103503391935 + s * -0.09090804770439528;
@@ -80,16 +68,62 @@ __attribute__((always_inline)) inline void FastAtan2Core(const T& y, const T& x,
   const T p12_15 = p1213 + s2 * p1415;
   const T p0_7 = p0_3 + s4 * p4_7;
   const T p8_15 = p8_11 + s4 * p12_15;
-  const T poly = (p0_7 + s8 * p8_15) + (s8 * s8) * p1617;
-  // the octant and the quadrant by ±1 factors rather than branches (which
-  // way they go depends on the data, so a branch would often mispredict):
-  // a → π/2 − a when |y| > |x|, then a → π − a when x < 0 (exact for a = 0)
+  *poly = (p0_7 + s8 * p8_15) + (s8 * s8) * p1617;
+}
+
+// atan2 from the first-octant angle atan(r) = r_poly: the octant and the
+// quadrant by ±1 factors rather than branches (which way they go depends
+// on the data, so a branch would often mispredict): a → π/2 − a when
+// `octant` (|x| − |y|, or its squares) is negative, then a → π − a when x
+// has its sign bit set (exact for a = 0); the sign of y last.
+template <typename T>
+__attribute__((always_inline)) inline void FinishAtan2(const T& r_poly,
+                                                       const T& octant_sign,
+                                                       const T& x, const T& y,
+                                                       T* angle) {
   const T one = T{} + 1.0;
   T octant, quadrant;
-  CopySignOf(one, ax - ay, &octant);
-  const T a = (0.5 - 0.5 * octant) * M_PI_2 + octant * (r * poly);
+  CopySignOf(one, octant_sign, &octant);
+  const T a = (0.5 - 0.5 * octant) * M_PI_2 + octant * r_poly;
   CopySignOf(one, x, &quadrant);
   CopySignOf((0.5 - 0.5 * quadrant) * M_PI + quadrant * a, y, angle);
+}
+
+// atan2 lane-wise after reduction to the first octant. The same operations
+// in the same order for double, Double2 and Double4, so a lane equals the
+// single result bit for bit.
+template <typename T>
+__attribute__((always_inline)) inline void FastAtan2Core(const T& y, const T& x,
+                                                         T* angle) {
+  T ax, ay, big, small;
+  AbsOf(x, &ax);
+  AbsOf(y, &ay);
+  // tan of the octant angle; both zero gives 0 / denorm_min = 0
+  MaxOf(ax, ay, &big);
+  MaxOf(big, T{} + kTiny, &big);
+  MinOf(ax, ay, &small);
+  const T r = small / big;
+  T poly;
+  AtanOverR(r * r, &poly);
+  FinishAtan2(r * poly, ax - ay, x, y, angle);
+}
+
+// The same from the squares y², x² (and the signs of y and x): the tangent
+// r = √(min / max of the squares) is needed only for the last product, so
+// its square root runs beside the polynomial rather than before it (a
+// caller that has x² + y² for an x = |(x, y)| saves that square root too).
+template <typename T>
+__attribute__((always_inline)) inline void FastAtan2SquaresCore(
+    const T& y2, const T& x2, const T& y, const T& x, T* angle) {
+  T big, small;
+  MaxOf(x2, y2, &big);
+  MaxOf(big, T{} + kTiny, &big);
+  MinOf(x2, y2, &small);
+  const T s = small / big;
+  T r, poly;
+  SqrtOf(s, &r);
+  AtanOverR(s, &poly);
+  FinishAtan2(r * poly, x2 - y2, x, y, angle);
 }
 
 }  // namespace fast_atan2_detail
@@ -116,6 +150,16 @@ __attribute__((always_inline)) inline void FastAtan2(const Double4& y,
                                                      const Double4& x,
                                                      Double4* angles) {
   fast_atan2_detail::FastAtan2Core(y, x, angles);
+}
+
+// FastAtan2 of four pairs given as squares: {atan2(y[i], x[i])} from
+// y2[i] = y[i]², x2[i] = x[i]² and the signs of y[i] and x[i] (x[i] may be
+// x2[i] itself for a non-negative x). Within 4e-15 rad of std::atan2; not
+// bit-identical to FastAtan2 (the tangent is rounded differently).
+__attribute__((always_inline)) inline void FastAtan2FromSquares(
+    const Double4& y2, const Double4& x2, const Double4& y, const Double4& x,
+    Double4* angles) {
+  fast_atan2_detail::FastAtan2SquaresCore(y2, x2, y, x, angles);
 }
 
 }  // namespace objik::ik::internal

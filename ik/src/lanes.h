@@ -59,6 +59,15 @@ inline void CopySignOf(double magnitude, double sign, double* out) {
   *out = std::copysign(magnitude, sign);
 }
 
+// √v lane by lane
+template <typename V>
+inline void SqrtOf(const V& v, V* out) {
+  for (int i = 0; i < static_cast<int>(sizeof(V) / sizeof(double)); ++i) {
+    (*out)[i] = std::sqrt(v[i]);
+  }
+}
+inline void SqrtOf(double v, double* out) { *out = std::sqrt(v); }
+
 // The same returning the value, for Double2.
 inline Double2 Abs(Double2 v) {
   Double2 out;

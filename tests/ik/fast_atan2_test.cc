@@ -90,6 +90,39 @@ TEST(FastAtan2, QuadLanesEqualTheSingleResultWithAndWithoutAvx) {
   if (!avx) GTEST_SKIP() << "no AVX on this CPU: only the SSE2 lanes tested";
 }
 
+TEST(FastAtan2FromSquares, MatchesStdAtan2InEveryOctant) {
+  std::mt19937 rng(14);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI);
+  std::uniform_real_distribution<double> log_radius(-20, 20);
+  double worst = 0;
+  for (int i = 0; i < 50000; ++i) {
+    Double4 y, x;
+    for (int lane = 0; lane < 4; ++lane) {
+      const double a = angle(rng), r = std::exp(log_radius(rng));
+      y[lane] = r * std::sin(a);
+      x[lane] = r * std::cos(a);
+    }
+    Double4 got;
+    FastAtan2FromSquares(y * y, x * x, y, x, &got);
+    for (int lane = 0; lane < 4; ++lane) {
+      worst =
+          std::max(worst, std::abs(got[lane] - std::atan2(y[lane], x[lane])));
+    }
+  }
+  EXPECT_LE(worst, 4e-15);
+}
+
+TEST(FastAtan2FromSquares, TakesTheSignsFromYAndX) {
+  const Double4 y = {0.0, -0.0, 1.0, -2.0};
+  const Double4 x = {-0.0, -1.0, -0.0, 0.0};
+  Double4 got;
+  FastAtan2FromSquares(y * y, x * x, y, x, &got);
+  for (int lane = 0; lane < 4; ++lane) {
+    EXPECT_NEAR(got[lane], std::atan2(y[lane], x[lane]), 1e-15) << lane;
+    EXPECT_EQ(std::signbit(got[lane]), std::signbit(y[lane])) << lane;
+  }
+}
+
 TEST(BranchFreeClamp, ClampsAndSendsNanToTheLowerBound) {
   // (volatile: the compiler folds the intrinsics on a constant NaN
   // differently from what the instructions do)
