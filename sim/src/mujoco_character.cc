@@ -86,6 +86,26 @@ bool MujocoCharacter::BoneHingeAxis(ik::BoneId bone, ik::Vec3* axis_B) const {
   return true;
 }
 
+bool MujocoCharacter::BoneHinges(ik::BoneId bone, ik::HingeChain* chain) const {
+  if (bone < 0 || bone >= BoneCount()) return false;
+  const BoneJoints& joints = bones_[bone].joints;
+  if (joints.kind != JointKind::kHinges || joints.hinges.empty() ||
+      joints.hinges.size() > ik::kMaxBoneHinges) {
+    return false;
+  }
+  *chain = ik::HingeChain{};
+  chain->count = static_cast<int>(joints.hinges.size());
+  chain->R_P_zero = glm::normalize(
+      ToQuat(scene_->model()->body_quat + 4 * bones_[bone].body));
+  for (int k = 0; k < chain->count; ++k) {
+    const Hinge& hinge = joints.hinges[k];
+    chain->axis[k] = hinge.axis;
+    chain->lower_rad[k] = hinge.lower;
+    chain->upper_rad[k] = hinge.upper;
+  }
+  return true;
+}
+
 ik::BoneId MujocoCharacter::BoneOfBody(int body) const {
   if (body < 0 || body >= static_cast<int>(bone_of_body_.size())) {
     return ik::kNoBone;

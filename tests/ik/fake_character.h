@@ -52,6 +52,10 @@ class FakeCharacter final : public Character {
   }
   // Optional elbow/knuckle hinge hint for a bone (its own frame).
   void SetHinge(BoneId bone, const Vec3& axis_B) { hinges_[bone] = axis_B; }
+  // Optional hinge-chain hint for a bone (Character::BoneHinges).
+  void SetHingeChain(BoneId bone, const HingeChain& chain) {
+    chains_[bone] = chain;
+  }
   // Sets a bone's parent-local rotation (e.g. to re-pose the rig).
   void SetLocalRotation(BoneId bone, const Quat& rotation_P) {
     bones_[bone].rotation_P = rotation_P;
@@ -99,6 +103,12 @@ class FakeCharacter final : public Character {
     *axis_B = it->second;
     return true;
   }
+  bool BoneHinges(BoneId bone, HingeChain* chain) const override {
+    const auto it = chains_.find(bone);
+    if (it == chains_.end()) return false;
+    *chain = it->second;
+    return true;
+  }
 
  private:
   struct Bone {
@@ -119,6 +129,7 @@ class FakeCharacter final : public Character {
 
   std::vector<Bone> bones_;
   std::map<BoneId, Vec3> hinges_;
+  std::map<BoneId, HingeChain> chains_;
   std::vector<SetBoneCall> calls_;
 };
 

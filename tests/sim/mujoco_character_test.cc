@@ -84,6 +84,35 @@ TEST_F(MujocoTest, SingleHingeBonesReportTheirAxis) {
   EXPECT_FALSE(character.BoneHingeAxis(1, &axis));  // ball
 }
 
+// The hinge-chain hint: body_quat, the axes in order, ranges about qpos0;
+// the rotation it describes is the one the joints give the bone.
+TEST_F(MujocoTest, HingeBonesDescribeTheirChain) {
+  Scene& scene = Load(kChain);
+  MujocoCharacter character(&scene, "root");
+  ik::HingeChain chain;
+  EXPECT_FALSE(character.BoneHinges(1, &chain));  // ball
+  EXPECT_FALSE(character.BoneHinges(0, &chain));  // no joint
+  ASSERT_TRUE(character.BoneHinges(2, &chain));
+  ASSERT_EQ(chain.count, 3);
+  EXPECT_NEAR(glm::length(chain.axis[0] - ik::Vec3(1, 0, 0)), 0, 1e-12);
+  EXPECT_NEAR(glm::length(chain.axis[1] - ik::Vec3(0, 1, 0)), 0, 1e-12);
+  EXPECT_NEAR(glm::length(chain.axis[2] - ik::Vec3(0, 0, 1)), 0, 1e-12);
+  EXPECT_DOUBLE_EQ(chain.lower_rad[1], -1.5);
+  EXPECT_DOUBLE_EQ(chain.upper_rad[1], 1.5);
+  const double angles[3] = {0.4, -0.7, 1.1};
+  const mjModel* m = scene.model();
+  for (int k = 0; k < 3; ++k) {
+    const int joint = m->body_jntadr[character.BodyOf(2)] + k;
+    scene.data()->qpos[m->jnt_qposadr[joint]] = angles[k];
+  }
+  scene.InvalidatePoses();
+  ik::Quat R = chain.R_P_zero;
+  for (int k = 0; k < 3; ++k) R = R * glm::angleAxis(angles[k], chain.axis[k]);
+  EXPECT_LT(RotationAngle(LocalRotation(character, 2), R), 1e-9);
+  ASSERT_TRUE(character.BoneHinges(3, &chain));
+  EXPECT_EQ(chain.count, 1);
+}
+
 TEST_F(MujocoTest, BallJointRoundTripIsExact) {
   Scene& scene = Load(kChain);
   MujocoCharacter character(&scene, "root");

@@ -4,11 +4,27 @@
 #ifndef OBJIK_IK_CHARACTER_H_
 #define OBJIK_IK_CHARACTER_H_
 
+#include <array>
 #include <string>
 
 #include "objik/ik/types.h"
 
 namespace objik::ik {
+
+// Most hinges a bone's joint chain may have (Character::BoneHinges).
+inline constexpr int kMaxBoneHinges = 3;
+
+// The hinges a bone turns about, in the order they are applied: its
+// parent-local rotation is R_P_zero · Rot(axis[0], θ0) · Rot(axis[1], θ1) · …,
+// each axis in the frame the hinges before it leave (so the last one is in
+// the bone's own frame). Angles θ in [lower_rad, upper_rad].
+struct HingeChain {
+  int count = 0;              // 1 .. kMaxBoneHinges
+  Quat R_P_zero{1, 0, 0, 0};  // parent-local rotation at every angle 0
+  std::array<Vec3, kMaxBoneHinges> axis{};         // unit axes
+  std::array<double, kMaxBoneHinges> lower_rad{};  // angle limits [rad]
+  std::array<double, kMaxBoneHinges> upper_rad{};
+};
 
 // A skeleton the IK layer can read and drive. Bone ids are dense in
 // [0, BoneCount()). All positions and rotations are in the world frame unless
@@ -53,6 +69,14 @@ class Character {
   // knuckle), its axis in the bone's own frame. Hosts that do not know
   // return false and the IK infers the axis from the rest pose.
   virtual bool BoneHingeAxis(BoneId /*bone*/, Vec3* /*axis_B*/) const {
+    return false;
+  }
+
+  // Optional hint: when a bone turns only about 1-3 hinges (a wrist's
+  // flexion then deviation, a forearm twist), their axes, order and limits,
+  // so the IK can send rotations the joints take exactly (SPEC §6 step 5).
+  // Hosts that do not know, or whose bone has other joints, return false.
+  virtual bool BoneHinges(BoneId /*bone*/, HingeChain* /*chain*/) const {
     return false;
   }
 

@@ -56,6 +56,9 @@ class MujocoCharacter final : public ik::Character {
                ik::Arm arm) override;
   // True for a body with exactly one hinge: its axis (the body frame).
   bool BoneHingeAxis(ik::BoneId bone, ik::Vec3* axis_B) const override;
+  // True for a body with 1-3 hinges: body_quat, the joints' axes in order
+  // and their ranges relative to the reference (MuJoCo: qpos - qpos0).
+  bool BoneHinges(ik::BoneId bone, ik::HingeChain* chain) const override;
 
   // The MuJoCo body of a bone, and the bone of a body (kNoBone outside).
   int BodyOf(ik::BoneId bone) const { return bones_[bone].body; }
