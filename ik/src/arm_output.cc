@@ -6,6 +6,8 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "arm_output_wrist.h"
+
 namespace objik::ik {
 namespace {
 
@@ -86,6 +88,7 @@ ArmOutputRig BuildArmOutputRig(const Character& c, const Skeleton& skeleton,
   }
   rig.hand_slot = static_cast<int>(rig.slots.size());
   rig.slots.push_back(MakeSlot(c, b.hand, kGroupHand, BoneFlag::kHand));
+  rig.wrist = internal::MeasureWristHinges(c, rig);
   rig.hand = BuildHandRig(c, b);
   for (auto& row : rig.finger_slot) row.fill(-1);
   for (int f = 0; f < rig.hand.fingers.finger_count; ++f) {
@@ -117,8 +120,9 @@ Quat TwistBoneWorld(const ArmOutputRig& rig, const ArmPose& pose,
 }
 
 void ArmLocalFromWorld(const ArmOutputRig& rig, const ArmPose& pose,
-                       double wrist_twist_deg, const Quat& R_W_parent,
+                       double ik_twist_deg, const Quat& R_W_parent,
                        SlotRotations* out) {
+  const double wrist_twist_deg = OutputTwistDeg(rig, pose, ik_twist_deg);
   out->resize(rig.slots.size(), Quat(1, 0, 0, 0));
   SlotRotations& R = *out;
   R[0] = glm::normalize(glm::conjugate(R_W_parent) * pose.R_WU);

@@ -33,6 +33,33 @@ struct ArmSlot {
   Quat R_P_rest{1, 0, 0, 0};       // rest rotation in the parent frame
 };
 
+// The wrist as the character's joints turn it (Character::BoneHinges): the
+// series twist bones, one hinge each about one line, then a hand bone of
+// two hinges (flexion, then deviation in the humanoid). With
+// R_FZ the hand's frame at zero hand angles and rest twist (forearm frame),
+// the hand turns relative to the forearm by
+//   R_FH = R_FZ · Rot(twist_Z, τ) · Rot(first_Z, θ1) · Rot(second_1, θ2).
+struct WristHinges {
+  bool ok = false;             // false: the host gave no such description
+  Quat R_FZ{1, 0, 0, 0};       // frame Z in the forearm frame
+  Vec3 twist_Z{0, 0, 1};       // twist axis (twist_axis_F.back()), Z, unit
+  Vec3 first_Z{1, 0, 0};       // the hand's first hinge axis, Z, unit
+  Vec3 second_1{0, 1, 0};      // its second, in the frame the first leaves
+  double twist_lower_rad = 0;  // total twist τ the twist bones' limits allow,
+  double twist_upper_rad = 0;  // relative to the rest pose
+  double first_lower_rad = 0, first_upper_rad = 0;  // hand hinge limits
+  double second_lower_rad = 0, second_upper_rad = 0;
+};
+
+// The hand's rotation relative to the forearm split over the wrist's three
+// hinges (SplitWrist).
+struct WristSplit {
+  bool exact = false;     // the angles give R_FH exactly, all within limits
+  double twist_rad = 0;   // τ, shared among the twist bones
+  double first_rad = 0;   // θ1, the hand's first hinge
+  double second_rad = 0;  // θ2, its second
+};
+
 // Parent-local rotations of every slot of an ArmOutputRig, by slot index.
 using SlotRotations = std::vector<Quat>;
 
@@ -63,6 +90,15 @@ struct ArmOutputRig {
   // Oriented along the hand's long axis (a positive twist turns the same
   // way about both).
   std::vector<Vec3> twist_axis_F;
+  // The wrist's hinges when the character describes them (else ok = false
+  // and the hand's twist is the arm IK's swing-twist one).
+  WristHinges wrist;
+  // Whether OutputTwistDeg splits the hand over `wrist` (off: the arm IK's
+  // swing-twist split, the host best-fitting the hand's hinges). Off by
+  // default: on, the demo and reach figures improve but the seeded catch
+  // baseline's one good dynamic catch turns into a knock-on (a 1° change of
+  // the twist targets alone flips it), which wants judging first.
+  bool use_wrist_hinges = false;
   // Finger slot of (finger, knuckle), -1 if unused.
   std::array<std::array<int, kPoseKnuckles>, kPoseFingers> finger_slot;
 };
@@ -72,17 +108,36 @@ struct ArmOutputRig {
 ArmOutputRig BuildArmOutputRig(const Character& character,
                                const Skeleton& skeleton, Arm arm);
 
+// Splits the hand's rotation relative to the forearm, R_FH, over the
+// wrist's hinges (rig.wrist) in closed form: of the (up to two) exact
+// solutions the one within every limit, the twist nearest `near_twist_rad`
+// if both are. When neither fits the limits, exact = false and the angles
+// are the best fit within them (geodesic error; of the local optima the
+// one nearest `near_twist_rad` in twist, weighed against its error). All
+// zero when rig.wrist.ok is false.
+WristSplit SplitWrist(const ArmOutputRig& rig, const Quat& R_FH,
+                      double near_twist_rad);
+
+// The hand twist [deg] the twist bones share for this pose: with
+// rig.use_wrist_hinges and rig.wrist.ok, SplitWrist's (exact, or the best
+// fit within the limits); else the arm IK's `ik_twist_deg` (swing-twist,
+// the hand's hinges best-fit by the host).
+double OutputTwistDeg(const ArmOutputRig& rig, const ArmPose& pose,
+                      double ik_twist_deg);
+
 // Writes the parent-local rotations of the arm, twist and hand slots into
 // `out` (resized to the slot count) so that the bones' world rotations are
 // pose.R_WU, pose.R_WF and pose.R_WH, the twist bones turned by their share
-// of `wrist_twist_deg` about their twist axis (twist_axis_F; the hand slot
-// takes what that leaves of the hand's rotation). `R_W_parent` is
-// the current world rotation of the upper arm's parent bone.
+// of OutputTwistDeg(rig, pose, ik_twist_deg) about their twist axis
+// (twist_axis_F; the hand slot takes what that leaves of the hand's
+// rotation). `R_W_parent` is the current world rotation of the upper arm's
+// parent bone.
 void ArmLocalFromWorld(const ArmOutputRig& rig, const ArmPose& pose,
-                       double wrist_twist_deg, const Quat& R_W_parent,
+                       double ik_twist_deg, const Quat& R_W_parent,
                        SlotRotations* out);
 
-// World rotation of twist bone i for this pose (for checks and rendering).
+// World rotation of twist bone i for this pose with the hand twist
+// `wrist_twist_deg` (OutputTwistDeg's; for checks and rendering).
 Quat TwistBoneWorld(const ArmOutputRig& rig, const ArmPose& pose,
                     double wrist_twist_deg, int i);
 

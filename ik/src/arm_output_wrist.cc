@@ -1,0 +1,296 @@
+// Arm output: the hand's rotation split exactly over the wrist's hinges
+// (forearm twist, then the hand's two), so what is sent is what the joints
+// can take (SPEC §6 step 5: forearm twist carried by the twist bones, wrist
+// 2 DOF).
+#include "arm_output_wrist.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+#include <limits>
+
+#include "objik/ik/rotation.h"
+
+namespace objik::ik {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// Axes closer than this (1 - |cos|) count as the same line.
+constexpr double kSameAxis = 1e-9;
+// A split whose rotation is this close to the target is exact [rad].
+constexpr double kExactRad = 1e-7;
+
+// The angle [rad] of q's turn about unit `axis` (q assumed to be one).
+double AngleAbout(const Quat& q, const Vec3& axis) {
+  return std::remainder(
+      2 * std::atan2(glm::dot(Vec3(q.x, q.y, q.z), axis), q.w), 2 * M_PI);
+}
+
+// How far x lies outside [lower, upper].
+double Excess(double x, double lower, double upper) {
+  return std::max({0.0, lower - x, x - upper});
+}
+
+// x moved by whole turns to lie nearest `near`, then into [lower, upper]
+// by one more turn if that gets it there.
+double WrapInto(double x, double lower, double upper, double near) {
+  x += 2 * M_PI * std::round((near - x) / (2 * M_PI));
+  if (Excess(x, lower, upper) == 0) return x;
+  for (const double y : {x - 2 * M_PI, x + 2 * M_PI}) {
+    if (Excess(y, lower, upper) == 0) return y;
+  }
+  return x;
+}
+
+// One solution of M = Rot(a, τ) Rot(b, θ1) Rot(c, θ2) for a given θ1.
+struct Candidate {
+  WristSplit split;
+  double residual_rad = kInf;  // angle between its rotation and M
+  double excess_rad = kInf;    // summed distance outside the limits
+};
+
+Candidate SolveFor(const WristHinges& w, const Quat& M, double first,
+                   double near_twist) {
+  const Vec3& a = w.twist_Z;
+  const Vec3& b = w.first_Z;
+  const Vec3& c = w.second_1;
+  Candidate out;
+  WristSplit& s = out.split;
+  s.first_rad = WrapInto(first, w.first_lower_rad, w.first_upper_rad, 0);
+  // τ turns u = Rot(b, θ1) c onto v = M c about a (Rot(c, θ2) keeps c)
+  const Quat turn1 = glm::angleAxis(s.first_rad, b);
+  const Vec3 u = turn1 * c;
+  const Vec3 v = M * c;
+  const Vec3 u_perp = u - glm::dot(u, a) * a;
+  const Vec3 v_perp = v - glm::dot(v, a) * a;
+  double twist = near_twist;  // c along a: τ and θ2 turn alike
+  if (glm::length(u_perp) > 1e-9 && glm::length(v_perp) > 1e-9) {
+    twist = std::atan2(glm::dot(a, glm::cross(u_perp, v_perp)),
+                       glm::dot(u_perp, v_perp));
+  }
+  s.twist_rad =
+      WrapInto(twist, w.twist_lower_rad, w.twist_upper_rad, near_twist);
+  // θ2: what is left, a turn about c
+  const Quat turn0 = glm::angleAxis(s.twist_rad, a);
+  const Quat rest = glm::conjugate(turn0 * turn1) * M;
+  s.second_rad =
+      WrapInto(AngleAbout(rest, c), w.second_lower_rad, w.second_upper_rad, 0);
+  const Quat R = turn0 * turn1 * glm::angleAxis(s.second_rad, c);
+  out.residual_rad = RotationAngle(R, M);
+  out.excess_rad = Excess(s.twist_rad, w.twist_lower_rad, w.twist_upper_rad) +
+                   Excess(s.first_rad, w.first_lower_rad, w.first_upper_rad) +
+                   Excess(s.second_rad, w.second_lower_rad, w.second_upper_rad);
+  return out;
+}
+
+// Residual [rad] one radian of twist away from the arm IK's twist is worth
+// when choosing between local optima of the constrained fit.
+constexpr double kTwistWeight = 0.1;
+
+// Iterations of the constrained fit and its convergence [rad].
+constexpr int kFitIterations = 50;
+constexpr double kFitTolerance = 1e-12;
+
+// The angles within the limits whose rotation is closest to M (geodesic),
+// by projected Gauss-Newton from `start` with an active set: an angle at a
+// limit that the step pushes outward stays there.
+Candidate FitWithinLimits(const WristHinges& w, const Quat& M,
+                          const WristSplit& start) {
+  const Vec3 axes[3] = {w.twist_Z, w.first_Z, w.second_1};
+  const double lower[3] = {w.twist_lower_rad, w.first_lower_rad,
+                           w.second_lower_rad};
+  const double upper[3] = {w.twist_upper_rad, w.first_upper_rad,
+                           w.second_upper_rad};
+  double x[3] = {start.twist_rad, start.first_rad, start.second_rad};
+  for (int k = 0; k < 3; ++k) x[k] = std::clamp(x[k], lower[k], upper[k]);
+  for (int iter = 0; iter < kFitIterations; ++iter) {
+    Quat turns[3];
+    Quat R(1, 0, 0, 0);
+    for (int k = 0; k < 3; ++k) {
+      turns[k] = glm::angleAxis(x[k], axes[k]);
+      R = R * turns[k];
+    }
+    const Vec3 e = RotationVector(glm::conjugate(R) * M);
+    if (glm::dot(e, e) < kFitTolerance * kFitTolerance) break;
+    // column k: axis k in the final frame
+    Eigen::Matrix3d J;
+    Quat after(1, 0, 0, 0);
+    for (int k = 2; k >= 0; --k) {
+      const Vec3 col = glm::conjugate(after) * axes[k];
+      J.col(k) << col.x, col.y, col.z;
+      after = turns[k] * after;
+    }
+    const Eigen::Vector3d err(e.x, e.y, e.z);
+    bool held[3] = {false, false, false};
+    Eigen::Vector3d step = Eigen::Vector3d::Zero();
+    for (int pass = 0; pass < 3; ++pass) {
+      Eigen::Matrix3d Jf = J;
+      for (int k = 0; k < 3; ++k) {
+        if (held[k]) Jf.col(k).setZero();
+      }
+      Eigen::Matrix3d normal = Jf.transpose() * Jf;
+      normal.diagonal().array() += 1e-9;
+      step = normal.ldlt().solve(Jf.transpose() * err);
+      bool changed = false;
+      for (int k = 0; k < 3; ++k) {
+        const bool out = (x[k] <= lower[k] && step[k] < 0) ||
+                         (x[k] >= upper[k] && step[k] > 0);
+        if (!held[k] && out) held[k] = changed = true;
+      }
+      if (!changed) break;
+    }
+    double moved = 0;
+    for (int k = 0; k < 3; ++k) {
+      const double next =
+          held[k] ? x[k] : std::clamp(x[k] + step[k], lower[k], upper[k]);
+      moved += std::abs(next - x[k]);
+      x[k] = next;
+    }
+    if (moved < kFitTolerance) break;
+  }
+  Candidate out;
+  out.split.twist_rad = x[0];
+  out.split.first_rad = x[1];
+  out.split.second_rad = x[2];
+  const Quat R = glm::angleAxis(x[0], axes[0]) * glm::angleAxis(x[1], axes[1]) *
+                 glm::angleAxis(x[2], axes[2]);
+  out.residual_rad = RotationAngle(R, M);
+  out.excess_rad = 0;
+  return out;
+}
+
+}  // namespace
+
+namespace internal {
+
+WristHinges MeasureWristHinges(const Character& c, const ArmOutputRig& rig) {
+  WristHinges w;
+  const int n = rig.twist_count;
+  if (!rig.bones.twist_in_series || n == 0) return w;
+  const Vec3 axis_F = rig.twist_axis_F.back();
+  double lower = -kInf, upper = kInf;
+  double share_before = 0;
+  for (int i = 0; i < n; ++i) {
+    HingeChain chain;
+    if (!c.BoneHinges(rig.bones.twist[i], &chain) || chain.count != 1) {
+      return w;
+    }
+    // its hinge lies along the common twist axis
+    const Vec3 hinge_F = glm::normalize(rig.R_FT_rest[i] * chain.axis[0]);
+    const double along = glm::dot(hinge_F, axis_F);
+    if (1 - std::abs(along) > kSameAxis ||
+        1 - std::abs(glm::dot(hinge_F, rig.twist_axis_F[i])) > kSameAxis) {
+      return w;
+    }
+    // its rest rotation is a turn about the hinge by `rest`
+    const Quat from_zero = glm::normalize(glm::conjugate(chain.R_P_zero) *
+                                          rig.slots[2 + i].R_P_rest);
+    const Vec3 axis = glm::normalize(chain.axis[0]);
+    const double rest = AngleAbout(from_zero, axis);
+    if (RotationAngle(from_zero, glm::angleAxis(rest, axis)) > kExactRad) {
+      return w;
+    }
+    // the hinge turns by sign · step · τ from there
+    const double step =
+        (along > 0 ? 1 : -1) * (rig.twist_share[i] - share_before);
+    share_before = rig.twist_share[i];
+    if (std::abs(step) < 1e-12) continue;
+    double lo = (chain.lower_rad[0] - rest) / step;
+    double hi = (chain.upper_rad[0] - rest) / step;
+    if (lo > hi) std::swap(lo, hi);
+    lower = std::max(lower, lo);
+    upper = std::min(upper, hi);
+  }
+  HingeChain hand;
+  if (!c.BoneHinges(rig.bones.hand, &hand) || hand.count != 2) return w;
+  w.R_FZ = glm::normalize(rig.R_FT_rest.back() * hand.R_P_zero);
+  w.twist_Z = glm::normalize(glm::conjugate(w.R_FZ) * axis_F);
+  w.first_Z = glm::normalize(hand.axis[0]);
+  w.second_1 = glm::normalize(hand.axis[1]);
+  w.twist_lower_rad = lower;
+  w.twist_upper_rad = upper;
+  w.first_lower_rad = hand.lower_rad[0];
+  w.first_upper_rad = hand.upper_rad[0];
+  w.second_lower_rad = hand.lower_rad[1];
+  w.second_upper_rad = hand.upper_rad[1];
+  // twist and first hinge along one line leave a rotation the chain lacks
+  w.ok = 1 - std::abs(glm::dot(w.twist_Z, w.first_Z)) > kSameAxis &&
+         lower <= upper;
+  return w;
+}
+
+}  // namespace internal
+
+WristSplit SplitWrist(const ArmOutputRig& rig, const Quat& R_FH,
+                      double near_twist_rad) {
+  const WristHinges& w = rig.wrist;
+  if (!w.ok) return {};
+  const Quat M = glm::normalize(glm::conjugate(w.R_FZ) * R_FH);
+  const Vec3& a = w.twist_Z;
+  const Vec3& b = w.first_Z;
+  const Vec3& c = w.second_1;
+  // a · M c = a · Rot(a, τ) Rot(b, θ1) c = a · Rot(b, θ1) c
+  //         = P cos θ1 + Q sin θ1 + (a·b)(b·c)
+  const double ab_bc = glm::dot(a, b) * glm::dot(b, c);
+  const double P = glm::dot(a, c) - ab_bc;
+  const double Q = glm::dot(a, glm::cross(b, c));
+  const double amp = std::hypot(P, Q);
+  if (amp < 1e-12) return {};  // c along b: θ1 cannot move a·Mc
+  const double phi = std::atan2(Q, P);
+  const double ratio = (glm::dot(a, M * c) - ab_bc) / amp;
+  const double delta = std::acos(std::clamp(ratio, -1.0, 1.0));
+  const Candidate one = SolveFor(w, M, phi + delta, near_twist_rad);
+  const Candidate two = SolveFor(w, M, phi - delta, near_twist_rad);
+  // prefer an exact split within the limits, then the twist nearest `near`
+  auto fits = [](const Candidate& k) {
+    return k.residual_rad < kExactRad && k.excess_rad == 0;
+  };
+  auto closer = [&](const Candidate& x, const Candidate& y) {
+    return std::abs(x.split.twist_rad - near_twist_rad) <=
+           std::abs(y.split.twist_rad - near_twist_rad);
+  };
+  const Candidate* best = nullptr;
+  if (fits(one) && fits(two)) {
+    best = closer(one, two) ? &one : &two;
+  } else if (fits(one) || fits(two)) {
+    best = fits(one) ? &one : &two;
+  }
+  if (best != nullptr) {
+    WristSplit split = best->split;
+    split.exact = true;
+    return split;
+  }
+  // no exact split within the limits: the best fit within them, from
+  // either split and from the arm IK's twist; of the local optima the one
+  // that weighs residual and distance from that twist best (the arm IK's
+  // twist moves smoothly, so the choice does not jump between optima)
+  WristSplit from_near = one.split;
+  from_near.twist_rad = near_twist_rad;
+  const Candidate fits_found[3] = {FitWithinLimits(w, M, one.split),
+                                   FitWithinLimits(w, M, two.split),
+                                   FitWithinLimits(w, M, from_near)};
+  auto cost = [&](const Candidate& k) {
+    return k.residual_rad +
+           kTwistWeight * std::abs(k.split.twist_rad - near_twist_rad);
+  };
+  const Candidate* pick = &fits_found[0];
+  for (const Candidate& k : fits_found) {
+    if (cost(k) < cost(*pick)) pick = &k;
+  }
+  WristSplit split = pick->split;
+  split.exact = false;
+  return split;
+}
+
+double OutputTwistDeg(const ArmOutputRig& rig, const ArmPose& pose,
+                      double ik_twist_deg) {
+  if (!rig.wrist.ok || !rig.use_wrist_hinges) return ik_twist_deg;
+  const Quat R_FH = glm::normalize(glm::conjugate(pose.R_WF) * pose.R_WH);
+  const WristSplit split = SplitWrist(rig, R_FH, ik_twist_deg * kDegToRad);
+  return split.twist_rad / kDegToRad;
+}
+
+}  // namespace objik::ik

@@ -1,0 +1,175 @@
+// The wrist split over the host's hinges (Character::BoneHinges): forearm
+// twist, then the hand's two hinges, as the MJCF humanoid has them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <glm/geometric.hpp>
+#include <glm/gtc/quaternion.hpp>
+
+#include "fake_character.h"
+#include "objik/ik/arm_output.h"
+#include "objik/ik/rotation.h"
+#include "objik/ik/skeleton.h"
+
+namespace objik::ik {
+namespace {
+
+using testing::BuildHumanoidRig;
+using testing::FakeCharacter;
+using testing::HumanoidRigOptions;
+using Twist = HumanoidRigOptions::Twist;
+
+constexpr double kDeg = M_PI / 180;
+
+Quat LocalOf(const FakeCharacter& rig, BoneId bone) {
+  return glm::normalize(glm::conjugate(rig.BoneRotation(rig.Parent(bone))) *
+                        rig.BoneRotation(bone));
+}
+
+// A series-twist humanoid (scrambled bone frames) whose right twist bone
+// turns about the forearm (±85°) and whose hand turns about two hinges in
+// order (-70..80°, then -20..35°), like scenes/humanoid_body.xml.
+struct WristRig {
+  FakeCharacter rig;
+  Skeleton sk;
+  ArmBones arm;
+  HingeChain twist, hand;
+
+  explicit WristRig(bool describe = true, Twist kind = Twist::kSeries) {
+    HumanoidRigOptions o;
+    o.twist = kind;
+    o.scramble_frames = true;
+    rig = BuildHumanoidRig(o);
+    sk = IdentifySkeleton(rig);
+    arm = sk.arms[ArmIndex(Arm::kRight)];
+    if (!describe || arm.twist.empty()) return;
+    const BoneId t = arm.twist[0];
+    const Vec3 along_W = glm::normalize(rig.BonePosition(arm.hand) -
+                                        rig.BonePosition(arm.forearm));
+    twist.count = 1;
+    twist.R_P_zero = LocalOf(rig, t);
+    twist.axis[0] =
+        glm::normalize(glm::conjugate(rig.BoneRotation(t)) * along_W);
+    twist.lower_rad[0] = -85 * kDeg;
+    twist.upper_rad[0] = 85 * kDeg;
+    rig.SetHinge(t, twist.axis[0]);
+    rig.SetHingeChain(t, twist);
+    // hand hinges: flexion about the world x axis, then deviation about y
+    const Quat R_WH = rig.BoneRotation(arm.hand);
+    hand.count = 2;
+    hand.R_P_zero = LocalOf(rig, arm.hand);
+    hand.axis[0] = glm::normalize(glm::conjugate(R_WH) * Vec3(1, 0, 0));
+    hand.axis[1] = glm::normalize(glm::conjugate(R_WH) * Vec3(0, 1, 0));
+    hand.lower_rad = {-70 * kDeg, -20 * kDeg, 0};
+    hand.upper_rad = {80 * kDeg, 35 * kDeg, 0};
+    rig.SetHingeChain(arm.hand, hand);
+  }
+
+  // Poses the wrist's joints and returns the hand relative to the forearm.
+  Quat Pose(double twist_rad, double first_rad, double second_rad) {
+    rig.SetLocalRotation(
+        arm.twist[0],
+        twist.R_P_zero * glm::angleAxis(twist_rad, twist.axis[0]));
+    rig.SetLocalRotation(
+        arm.hand, hand.R_P_zero * glm::angleAxis(first_rad, hand.axis[0]) *
+                      glm::angleAxis(second_rad, hand.axis[1]));
+    return glm::normalize(glm::conjugate(rig.BoneRotation(arm.forearm)) *
+                          rig.BoneRotation(arm.hand));
+  }
+};
+
+TEST(ArmOutputWrist, MeasuredOnlyWhenTheHostDescribesTheHinges) {
+  WristRig described;
+  EXPECT_TRUE(
+      BuildArmOutputRig(described.rig, described.sk, Arm::kRight).wrist.ok);
+  WristRig silent(false);
+  EXPECT_FALSE(BuildArmOutputRig(silent.rig, silent.sk, Arm::kRight).wrist.ok);
+  // parallel twist bones do not carry the hand: no split
+  WristRig parallel(true, Twist::kParallel);
+  EXPECT_FALSE(
+      BuildArmOutputRig(parallel.rig, parallel.sk, Arm::kRight).wrist.ok);
+}
+
+// Every hand rotation the joints can make within their limits is split
+// back into exactly those angles, the branch chosen by the twist hint.
+TEST(ArmOutputWrist, SplitRecoversTheJointAngles) {
+  WristRig w;
+  const ArmOutputRig out = BuildArmOutputRig(w.rig, w.sk, Arm::kRight);
+  ASSERT_TRUE(out.wrist.ok);
+  int checked = 0;
+  for (double tw : {-80.0, -30.0, 0.0, 45.0, 84.0}) {
+    for (double f : {-65.0, -20.0, 0.0, 35.0, 75.0}) {
+      for (double d : {-18.0, 0.0, 12.0, 33.0}) {
+        const Quat R_FH = w.Pose(tw * kDeg, f * kDeg, d * kDeg);
+        const WristSplit s = SplitWrist(out, R_FH, (tw + 7) * kDeg);
+        ASSERT_TRUE(s.exact) << tw << " " << f << " " << d;
+        EXPECT_NEAR(s.twist_rad / kDeg, tw, 1e-7);
+        EXPECT_NEAR(s.first_rad / kDeg, f, 1e-7);
+        EXPECT_NEAR(s.second_rad / kDeg, d, 1e-7);
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 100);
+}
+
+// Beyond a limit no exact split exists: the best fit within the limits,
+// no worse than the exact angles clamped.
+TEST(ArmOutputWrist, BeyondTheLimitsTheBestFitWithinThem) {
+  WristRig w;
+  const ArmOutputRig out = BuildArmOutputRig(w.rig, w.sk, Arm::kRight);
+  const Quat R_FH = w.Pose(30 * kDeg, 100 * kDeg, -30 * kDeg);
+  const WristSplit s = SplitWrist(out, R_FH, 30 * kDeg);
+  EXPECT_FALSE(s.exact);
+  EXPECT_LE(s.first_rad, 80 * kDeg + 1e-12);
+  EXPECT_GE(s.second_rad, -20 * kDeg - 1e-12);
+  const double fit =
+      RotationAngle(w.Pose(s.twist_rad, s.first_rad, s.second_rad), R_FH);
+  const double clamped =
+      RotationAngle(w.Pose(30 * kDeg, 80 * kDeg, -20 * kDeg), R_FH);
+  EXPECT_LT(fit, clamped - 1e-3);
+}
+
+// With the split on, the hand slot sent is one the two hand hinges take
+// exactly and the hand lands on the pose's rotation; off (the default), the
+// twist is the arm IK's.
+TEST(ArmOutputWrist, SentHandRotationIsOneTheHingesTake) {
+  WristRig w;
+  ArmOutputRig out = BuildArmOutputRig(w.rig, w.sk, Arm::kRight);
+  const ArmBones& arm = w.arm;
+  ArmIkJob job;
+  job.arm = Arm::kRight;
+  job.axes = CurrentBodyAxes(w.sk, w.rig);
+  job.p_WS = w.rig.BonePosition(arm.upper_arm);
+  job.p_WT = job.p_WS + Vec3(0.3, 0.1, -0.25);
+  job.hand_long_W = job.axes.forward;
+  job.hand_back_W = -job.axes.right;
+  job.rig = arm.rig;
+  ArmIkResult ik = job.Run();
+  ASSERT_EQ(ik.status, IkStatus::kOk);
+  // a wrist 40° twisted, 50° extended and 25° deviated
+  const Quat R_FH = w.Pose(40 * kDeg, -50 * kDeg, 25 * kDeg);
+  ik.pose.R_WH = glm::normalize(ik.pose.R_WF * R_FH);
+  const double ik_twist =
+      ComputeWristAngles(Arm::kRight, arm.rig, ik.pose).twist_deg;
+  EXPECT_EQ(OutputTwistDeg(out, ik.pose, ik_twist), ik_twist);
+  out.use_wrist_hinges = true;
+  EXPECT_NEAR(OutputTwistDeg(out, ik.pose, ik_twist), 40, 1e-7);
+  // the IK's own swing-twist split leaves the hand a turn its hinges lack
+  EXPECT_GT(std::abs(ik_twist - 40), 1.0);
+  SlotRotations R;
+  const Quat R_W_parent = w.rig.BoneRotation(w.rig.Parent(arm.upper_arm));
+  ArmLocalFromWorld(out, ik.pose, ik_twist, R_W_parent, &R);
+  SendSlots(&w.rig, out, R, kGroupAll);
+  EXPECT_LT(RotationAngle(w.rig.BoneRotation(arm.hand), ik.pose.R_WH), 1e-9);
+  const Quat hinges = w.hand.R_P_zero *
+                      glm::angleAxis(-50 * kDeg, w.hand.axis[0]) *
+                      glm::angleAxis(25 * kDeg, w.hand.axis[1]);
+  EXPECT_LT(RotationAngle(R[out.hand_slot], hinges), 1e-9);
+  const Quat twist =
+      w.twist.R_P_zero * glm::angleAxis(40 * kDeg, w.twist.axis[0]);
+  EXPECT_LT(RotationAngle(R[2], twist), 1e-9);
+}
+
+}  // namespace
+}  // namespace objik::ik
