@@ -215,9 +215,15 @@ ReachKeys GrabKeys(const Context& ctx, const Interaction& in, const Sensed& st,
   const ArmOutputRig& rig = *s.rig;
   const ArmRig& a = rig.bones.rig;
   const double twist = fin.wrist_twist_deg;
-  // the hand relative to the forearm, roughly aligned (twist only)
+  // the hand relative to the forearm, roughly aligned (twist only): turned
+  // with the twist bones by the final pose's twist (about their axis when
+  // the wrist's hinges are known), so the last phase bends the other wrist
+  // angles only (SPEC §7)
+  const double twist_rad = OutputTwistDeg(rig, fin.pose, twist) * M_PI / 180;
   const Quat R_FH_rough =
-      a.R_FH_rest * glm::angleAxis(twist * M_PI / 180, a.hand_long_H);
+      rig.wrist.ok && rig.use_wrist_hinges
+          ? glm::angleAxis(twist_rad, rig.twist_axis_F.back()) * a.R_FH_rest
+          : a.R_FH_rest * glm::angleAxis(twist_rad, a.hand_long_H);
   // the via point pulls the wrist toward the body (SPEC §7); the final
   // approach is planned for the palm with the hand still roughly aligned,
   // so the wrist bend of the last phase does not swing the palm about
