@@ -152,9 +152,11 @@ TEST(ArmOutputWrist, SentHandRotationIsOneTheHingesTake) {
   ik.pose.R_WH = glm::normalize(ik.pose.R_WF * R_FH);
   const double ik_twist =
       ComputeWristAngles(Arm::kRight, arm.rig, ik.pose).twist_deg;
+  ASSERT_TRUE(out.use_wrist_hinges);  // the default
+  EXPECT_NEAR(OutputTwistDeg(out, ik.pose, ik_twist), 40, 1e-7);
+  out.use_wrist_hinges = false;  // the arm IK's own split
   EXPECT_EQ(OutputTwistDeg(out, ik.pose, ik_twist), ik_twist);
   out.use_wrist_hinges = true;
-  EXPECT_NEAR(OutputTwistDeg(out, ik.pose, ik_twist), 40, 1e-7);
   // the IK's own swing-twist split leaves the hand a turn its hinges lack
   EXPECT_GT(std::abs(ik_twist - 40), 1.0);
   SlotRotations R;

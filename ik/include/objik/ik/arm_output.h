@@ -94,11 +94,9 @@ struct ArmOutputRig {
   // and the hand's twist is the arm IK's swing-twist one).
   WristHinges wrist;
   // Whether OutputTwistDeg splits the hand over `wrist` (off: the arm IK's
-  // swing-twist split, the host best-fitting the hand's hinges). Off by
-  // default: on, the demo and reach figures improve but the seeded catch
-  // baseline's one good dynamic catch turns into a knock-on (a 1° change of
-  // the twist targets alone flips it), which wants judging first.
-  bool use_wrist_hinges = false;
+  // swing-twist split, the host best-fitting the hand's hinges, which a
+  // flexion-then-deviation wrist cannot take exactly at large angles).
+  bool use_wrist_hinges = true;
   // Finger slot of (finger, knuckle), -1 if unused.
   std::array<std::array<int, kPoseKnuckles>, kPoseFingers> finger_slot;
 };
