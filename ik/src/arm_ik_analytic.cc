@@ -76,11 +76,14 @@ const Double2 kCosSampled = {std::cos(kMinSwivelDeg * kDegToRad),
                              std::cos(kMaxSwivelDeg* kDegToRad)};
 const Double2 kSinSampled = {std::sin(kMinSwivelDeg * kDegToRad),
                              std::sin(kMaxSwivelDeg* kDegToRad)};
-// the middle of the swivel range, about which HalfSwivelCosSin expands
+// the middle of the swivel range, about which SwivelCosSin expands: cos and
+// sin of half of it (lane 0) and of it (lane 1)
 constexpr double kCentreHalfSwivelRad =
     (kMinSwivelDeg + kMaxSwivelDeg) / 4 * kDegToRad;
-const double kCosCentreHalf = std::cos(kCentreHalfSwivelRad);
-const double kSinCentreHalf = std::sin(kCentreHalfSwivelRad);
+const Double2 kCosCentre = {std::cos(kCentreHalfSwivelRad),
+                            std::cos(2 * kCentreHalfSwivelRad)};
+const Double2 kSinCentre = {std::sin(kCentreHalfSwivelRad),
+                            std::sin(2 * kCentreHalfSwivelRad)};
 
 // 1 / |v| for a v with |v|² = 1 + ε, |ε| ≤ 2e-6 (the unit tolerance of
 // Validate): 1 − ε/2 + 3ε²/8, off by under 5ε³/16 < 3e-18.
@@ -281,25 +284,31 @@ double ChooseSwivel(const WristOnCircle& wrist, double across_swivel_deg) {
   return ChooseSwivelDeg(WristSwivelDeg(samples), across_swivel_deg);
 }
 
-// cos and sin of ψ/2 for a swivel ψ in [kMinSwivelDeg, kMaxSwivelDeg] [deg],
-// within a few ulp of std::cos / std::sin: about the middle of the range,
-// ψ/2 = centre + x with |x| < 19°, the Taylor series of cos x and sin x to
-// x^12 and x^13 (the next terms are below 1e-17), by Estrin's scheme in x².
-void HalfSwivelCosSin(double swivel_deg, double* cos_half, double* sin_half) {
+// cos and sin of ψ/2 (lane 0) and of ψ (lane 1) for a swivel ψ in
+// [kMinSwivelDeg, kMaxSwivelDeg] [deg], within a few ulp of std::cos /
+// std::sin: about the middle of the range, ψ/2 = centre + x with |x| < 19°
+// (and ψ = 2 centre + 2x), the Taylor series of cos and sin to the 16th and
+// 17th power (the next terms are below 1e-19), by Estrin's scheme in x².
+void SwivelCosSin(double swivel_deg, Double2* cos_out, Double2* sin_out) {
   const double x = swivel_deg * (kDegToRad / 2) - kCentreHalfSwivelRad;
-  const double z = x * x;
-  const double z2 = z * z;
-  const double z4 = z2 * z2;
-  // cos x = Σ (−z)^k / (2k)!, sin x = x Σ (−z)^k / (2k + 1)!, k = 0 … 6
-  const double cos_x =
+  const Double2 X = {x, 2 * x};
+  const Double2 z = X * X;
+  const Double2 z2 = z * z;
+  const Double2 z4 = z2 * z2;
+  const Double2 z8 = z4 * z4;
+  // cos X = Σ (−z)^k / (2k)!, sin X = X Σ (−z)^k / (2k + 1)!, k = 0 … 8
+  const Double2 cos_X =
       ((1 - z * (1.0 / 2)) + z2 * (1.0 / 24 - z * (1.0 / 720))) +
-      z4 * ((1.0 / 40320 - z * (1.0 / 3628800)) + z2 * (1.0 / 479001600));
-  const double sin_x =
-      x *
-      (((1 - z * (1.0 / 6)) + z2 * (1.0 / 120 - z * (1.0 / 5040))) +
-       z4 * ((1.0 / 362880 - z * (1.0 / 39916800)) + z2 * (1.0 / 6227020800)));
-  *cos_half = kCosCentreHalf * cos_x - kSinCentreHalf * sin_x;
-  *sin_half = kSinCentreHalf * cos_x + kCosCentreHalf * sin_x;
+      z4 * ((1.0 / 40320 - z * (1.0 / 3628800)) +
+            z2 * (1.0 / 479001600 - z * (1.0 / 87178291200))) +
+      z8 * (1.0 / 20922789888000);
+  const Double2 sin_X =
+      X * (((1 - z * (1.0 / 6)) + z2 * (1.0 / 120 - z * (1.0 / 5040))) +
+           z4 * ((1.0 / 362880 - z * (1.0 / 39916800)) +
+                 z2 * (1.0 / 6227020800 - z * (1.0 / 1307674368000))) +
+           z8 * (1.0 / 355687428096000));
+  *cos_out = kCosCentre * cos_X - kSinCentre * sin_X;
+  *sin_out = kSinCentre * cos_X + kCosCentre * sin_X;
 }
 
 // The upper arm at ψ = 0: R0 takes the arm triangle of U onto the arm plane
@@ -316,8 +325,9 @@ Quat UpperArmAtZero(const Elbow& elbow, const SwivelCircle& circle) {
 void FillResult(const ArmIkJob& job, const AnalyticRig& rig, const Elbow& elbow,
                 const SwivelCircle& circle, const WristOnCircle& wrist,
                 double swivel_deg, ArmIkResult* result) {
-  double ch, sh;
-  HalfSwivelCosSin(swivel_deg, &ch, &sh);
+  Double2 cos_swivel, sin_swivel;  // of ψ/2, of ψ
+  SwivelCosSin(swivel_deg, &cos_swivel, &sin_swivel);
+  const double ch = cos_swivel[0], sh = sin_swivel[0];
   const Vec3 m = (-circle.side * sh) * circle.n;
   ArmPose& pose = result->pose;
   pose.R_WU = Quat(ch, m.x, m.y, m.z) * UpperArmAtZero(elbow, circle);
@@ -334,8 +344,7 @@ void FillResult(const ArmIkJob& job, const AnalyticRig& rig, const Elbow& elbow,
   result->swivel_deg = swivel_deg;
   // final wrist angles (ComputeWristAngles) at the chosen swivel: the long
   // axis in lane 0, the back-of-hand axis in lane 1
-  const double cos_psi = (ch - sh) * (ch + sh);
-  const double sin_psi = 2 * ch * sh;
+  const double cos_psi = cos_swivel[1], sin_psi = sin_swivel[1];
   const Lanes3 hb = NeutralAt(wrist, wrist.hb, Splat(cos_psi), Splat(sin_psi));
   const Vec3 l(hb.x[0], hb.y[0], hb.z[0]);
   const Vec3 b(hb.x[1], hb.y[1], hb.z[1]);
