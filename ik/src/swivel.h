@@ -110,9 +110,9 @@ struct Lines {
 
 // Wraps angle differences in [−360°, 360°] into [−180°, 180°].
 inline Double2 Wrap180(Double2 deg) {
-  const Double2 turns =
-      (deg > 180 ? Splat(1) : Splat(0)) - (deg < -180 ? Splat(1) : Splat(0));
-  return deg - 360 * turns;
+  // (selects, not a ±1 factor: the compares and the sums run side by side)
+  const Double2 down = deg - 360, up = deg + 360;
+  return deg > 180 ? down : (deg < -180 ? up : deg);
 }
 
 inline Lines NormalisedDeviations(const WristSamples& samples) {
