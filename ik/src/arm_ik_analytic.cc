@@ -273,9 +273,8 @@ double ChooseSwivel(const WristOnCircle& wrist, double across_swivel_deg) {
   // |(l.x, l.y)|, from its square)
   const Double4 y = {l.y[0], l.y[1], l.z[0], l.z[1]};
   const Double4 x2 = {xx[0], xx[1], xy2[0], xy2[1]};
-  Double4 rad;
-  FastAtan2FromSquares(y * y, x2, y, Double4{l.x[0], l.x[1], 1, 1}, &rad);
-  const Double4 deg = rad * kRadToDeg;
+  Double4 deg;
+  FastAtan2DegFromSquares(y * y, x2, y, Double4{l.x[0], l.x[1], 1, 1}, &deg);
   WristSamples samples;
   samples.ext_at_min = deg[0];
   samples.ext_at_max = deg[1];
@@ -353,9 +352,8 @@ void FillResult(const ArmIkJob& job, const AnalyticRig& rig, const Elbow& elbow,
   // extension, ulnar deviation, twist
   const Double4 y = {l.y, l.z, sin_t, 0};
   const Double4 x2 = {l.x * l.x, l.x * l.x + l.y * l.y, cos_t * cos_t, 1};
-  Double4 rad;
-  FastAtan2FromSquares(y * y, x2, y, Double4{l.x, 1, cos_t, 1}, &rad);
-  const Double4 deg = rad * kRadToDeg;
+  Double4 deg;
+  FastAtan2DegFromSquares(y * y, x2, y, Double4{l.x, 1, cos_t, 1}, &deg);
   result->wrist_ext_deg = deg[0];
   result->wrist_ulnar_deg = deg[1];
   result->wrist_twist_deg = deg[2];

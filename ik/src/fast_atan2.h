@@ -71,22 +71,23 @@ __attribute__((always_inline)) inline void AtanOverR(const T& s, T* poly) {
   *poly = (p0_7 + s8 * p8_15) + (s8 * s8) * p1617;
 }
 
-// atan2 from the first-octant angle atan(r) = r_poly: the octant and the
-// quadrant by ±1 factors rather than branches (which way they go depends
-// on the data, so a branch would often mispredict): a → π/2 − a when
-// `octant` (|x| − |y|, or its squares) is negative, then a → π − a when x
-// has its sign bit set (exact for a = 0); the sign of y last.
+// atan2 from the first-octant angle atan(r) = r_poly, in units of
+// 1 / `scale` rad (1: radians): the octant and the quadrant by ±1 factors
+// rather than branches (which way they go depends on the data, so a branch
+// would often mispredict): a → π/2 − a when `octant` (|x| − |y|, or its
+// squares) is negative, then a → π − a when x has its sign bit set (exact
+// for a = 0); the sign of y last.
 template <typename T>
 __attribute__((always_inline)) inline void FinishAtan2(const T& r_poly,
                                                        const T& octant_sign,
                                                        const T& x, const T& y,
-                                                       T* angle) {
+                                                       double scale, T* angle) {
   const T one = T{} + 1.0;
   T octant, quadrant;
   CopySignOf(one, octant_sign, &octant);
-  const T a = (0.5 - 0.5 * octant) * M_PI_2 + octant * r_poly;
+  const T a = (0.5 - 0.5 * octant) * (M_PI_2 * scale) + octant * r_poly;
   CopySignOf(one, x, &quadrant);
-  CopySignOf((0.5 - 0.5 * quadrant) * M_PI + quadrant * a, y, angle);
+  CopySignOf((0.5 - 0.5 * quadrant) * (M_PI * scale) + quadrant * a, y, angle);
 }
 
 // atan2 lane-wise after reduction to the first octant. The same operations
@@ -105,16 +106,17 @@ __attribute__((always_inline)) inline void FastAtan2Core(const T& y, const T& x,
   const T r = small / big;
   T poly;
   AtanOverR(r * r, &poly);
-  FinishAtan2(r * poly, ax - ay, x, y, angle);
+  FinishAtan2(r * poly, ax - ay, x, y, 1.0, angle);
 }
 
-// The same from the squares y², x² (and the signs of y and x): the tangent
-// r = √(min / max of the squares) is needed only for the last product, so
-// its square root runs beside the polynomial rather than before it (a
-// caller that has x² + y² for an x = |(x, y)| saves that square root too).
+// The same from the squares y², x² (and the signs of y and x), in units of
+// 1 / `scale` rad: the tangent r = √(min / max of the squares) is needed
+// only for the last product, so its square root (and the scaling) runs
+// beside the polynomial rather than before it (a caller that has x² + y²
+// for an x = |(x, y)| saves that square root too).
 template <typename T>
 __attribute__((always_inline)) inline void FastAtan2SquaresCore(
-    const T& y2, const T& x2, const T& y, const T& x, T* angle) {
+    const T& y2, const T& x2, const T& y, const T& x, double scale, T* angle) {
   T big, small;
   MaxOf(x2, y2, &big);
   MaxOf(big, T{} + kTiny, &big);
@@ -123,7 +125,7 @@ __attribute__((always_inline)) inline void FastAtan2SquaresCore(
   T r, poly;
   SqrtOf(s, &r);
   AtanOverR(s, &poly);
-  FinishAtan2(r * poly, x2 - y2, x, y, angle);
+  FinishAtan2((r * scale) * poly, x2 - y2, x, y, scale, angle);
 }
 
 }  // namespace fast_atan2_detail
@@ -152,14 +154,15 @@ __attribute__((always_inline)) inline void FastAtan2(const Double4& y,
   fast_atan2_detail::FastAtan2Core(y, x, angles);
 }
 
-// FastAtan2 of four pairs given as squares: {atan2(y[i], x[i])} from
-// y2[i] = y[i]², x2[i] = x[i]² and the signs of y[i] and x[i] (x[i] may be
-// x2[i] itself for a non-negative x). Within 4e-15 rad of std::atan2; not
-// bit-identical to FastAtan2 (the tangent is rounded differently).
-__attribute__((always_inline)) inline void FastAtan2FromSquares(
+// atan2 in degrees of four pairs given as squares: {atan2(y[i], x[i])}
+// from y2[i] = y[i]², x2[i] = x[i]² and the signs of y[i] and x[i] (x[i]
+// may be 1 for a non-negative x). Within 3e-13 deg (5e-15 rad) of
+// std::atan2; not bit-identical to FastAtan2 (the tangent is rounded
+// differently, and the degrees are folded in).
+__attribute__((always_inline)) inline void FastAtan2DegFromSquares(
     const Double4& y2, const Double4& x2, const Double4& y, const Double4& x,
-    Double4* angles) {
-  fast_atan2_detail::FastAtan2SquaresCore(y2, x2, y, x, angles);
+    Double4* degrees) {
+  fast_atan2_detail::FastAtan2SquaresCore(y2, x2, y, x, 180 / M_PI, degrees);
 }
 
 }  // namespace objik::ik::internal

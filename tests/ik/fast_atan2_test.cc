@@ -90,7 +90,9 @@ TEST(FastAtan2, QuadLanesEqualTheSingleResultWithAndWithoutAvx) {
   if (!avx) GTEST_SKIP() << "no AVX on this CPU: only the SSE2 lanes tested";
 }
 
-TEST(FastAtan2FromSquares, MatchesStdAtan2InEveryOctant) {
+constexpr double kRadToDeg = 180 / M_PI;
+
+TEST(FastAtan2DegFromSquares, MatchesStdAtan2InEveryOctant) {
   std::mt19937 rng(14);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI);
   std::uniform_real_distribution<double> log_radius(-20, 20);
@@ -103,22 +105,23 @@ TEST(FastAtan2FromSquares, MatchesStdAtan2InEveryOctant) {
       x[lane] = r * std::cos(a);
     }
     Double4 got;
-    FastAtan2FromSquares(y * y, x * x, y, x, &got);
+    FastAtan2DegFromSquares(y * y, x * x, y, x, &got);
     for (int lane = 0; lane < 4; ++lane) {
-      worst =
-          std::max(worst, std::abs(got[lane] - std::atan2(y[lane], x[lane])));
+      const double expected = kRadToDeg * std::atan2(y[lane], x[lane]);
+      worst = std::max(worst, std::abs(got[lane] - expected));
     }
   }
-  EXPECT_LE(worst, 4e-15);
+  EXPECT_LE(worst, 3e-13);
 }
 
-TEST(FastAtan2FromSquares, TakesTheSignsFromYAndX) {
+TEST(FastAtan2DegFromSquares, TakesTheSignsFromYAndX) {
   const Double4 y = {0.0, -0.0, 1.0, -2.0};
   const Double4 x = {-0.0, -1.0, -0.0, 0.0};
   Double4 got;
-  FastAtan2FromSquares(y * y, x * x, y, x, &got);
+  FastAtan2DegFromSquares(y * y, x * x, y, x, &got);
   for (int lane = 0; lane < 4; ++lane) {
-    EXPECT_NEAR(got[lane], std::atan2(y[lane], x[lane]), 1e-15) << lane;
+    EXPECT_NEAR(got[lane], kRadToDeg * std::atan2(y[lane], x[lane]), 1e-13)
+        << lane;
     EXPECT_EQ(std::signbit(got[lane]), std::signbit(y[lane])) << lane;
   }
 }
