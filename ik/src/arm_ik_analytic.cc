@@ -361,13 +361,13 @@ void FillResult(const ArmIkJob& job, const AnalyticRig& rig, const Elbow& elbow,
 
 }  // namespace
 
-// Compiled twice, for AVX (a Double4 in one register) and for the baseline
-// instruction set, chosen when the program loads; the same operations in
-// the same order, so the same results. (An x86-64-v3 build with fused
-// multiply-add measured ~10 % faster, but its results differ in the last
-// bits from CPU to CPU, and Debian's valgrind 3.19 stops at an encoding GCC
-// emits there.)
-__attribute__((target_clones("avx", "default"), flatten)) ArmIkResult
+// Compiled twice, for FMA (with AVX: a Double4 in one register, a·b + c
+// in one rounding) and for the baseline instruction set, chosen when the
+// program loads. The two agree to a few ulp; a given build on a given CPU
+// kind always gives the same bits (as glibc's libm, which also picks FMA
+// variants at load time). Both run under valgrind (checked with callgrind
+// over objik_bench's BM_ArmIk).
+__attribute__((target_clones("fma", "default"), flatten)) ArmIkResult
 SolveAnalytic(const ArmIkJob& job) {
   ArmIkResult result;
   const AnalyticRig& rig = AnalyticRigOf(job.rig);

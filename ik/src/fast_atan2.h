@@ -17,11 +17,13 @@ namespace objik::ik::internal {
 
 // min(a, b) and max(a, b) without a branch. (GCC compiles std::min and
 // std::max against constants — a clamp — into branches, which mispredict
-// on the data the arm IK sees; minsd / maxsd do not branch.) For a NaN
+// on the data the arm IK sees; minsd / maxsd do not branch. The operands
+// are broadcast rather than zero-extended: GCC's zero-extending vmovq has
+// a register form that Debian's valgrind 3.19 cannot decode.) For a NaN
 // argument the result is b.
 inline double BranchFreeMin(double a, double b) {
 #if defined(__SSE2__)
-  return _mm_cvtsd_f64(_mm_min_sd(_mm_set_sd(a), _mm_set_sd(b)));
+  return _mm_cvtsd_f64(_mm_min_sd(_mm_set1_pd(a), _mm_set1_pd(b)));
 #else
   return a < b ? a : b;
 #endif
@@ -29,7 +31,7 @@ inline double BranchFreeMin(double a, double b) {
 
 inline double BranchFreeMax(double a, double b) {
 #if defined(__SSE2__)
-  return _mm_cvtsd_f64(_mm_max_sd(_mm_set_sd(a), _mm_set_sd(b)));
+  return _mm_cvtsd_f64(_mm_max_sd(_mm_set1_pd(a), _mm_set1_pd(b)));
 #else
   return a > b ? a : b;
 #endif
