@@ -6,10 +6,10 @@
 #include <cmath>
 
 #include "objik/ik/arm_ik.h"
+#include "validate_util.h"
 
 namespace objik::ik::internal {
 
-inline constexpr double kArmIkUnitTolerance = 1e-6;
 inline constexpr double kMinTargetDistance = 1e-9;  // [m]
 
 // The checks below combine with `&` rather than `&&`: a valid job (the step
@@ -25,15 +25,15 @@ inline double NotFinite(const Quat& q) {
   return (0 * q.w + 0 * q.x) + (0 * q.y + 0 * q.z);
 }
 
-// |v| within kArmIkUnitTolerance of 1 (|v|² − 1 ≈ 2(|v| − 1); no square
+// |v| within kUnitTolerance of 1 (|v|² − 1 ≈ 2(|v| − 1); no square
 // root). False for a non-finite v (the comparison with NaN fails).
 inline bool Unit(const Vec3& v) {
-  return std::abs(glm::dot(v, v) - 1) < 2 * kArmIkUnitTolerance;
+  return std::abs(glm::dot(v, v) - 1) < 2 * kUnitTolerance;
 }
 
-// |a · b| below kArmIkUnitTolerance; false for a non-finite a or b.
+// |a · b| below kUnitTolerance; false for a non-finite a or b.
 inline bool Orthogonal(const Vec3& a, const Vec3& b) {
-  return std::abs(glm::dot(a, b)) < kArmIkUnitTolerance;
+  return std::abs(glm::dot(a, b)) < kUnitTolerance;
 }
 
 // Unit body axes, pairwise orthogonal.

@@ -93,7 +93,7 @@ __attribute__((always_inline)) inline void FinishAtan2(const T& r_poly,
 }
 
 // atan2 lane-wise after reduction to the first octant. The same operations
-// in the same order for double, Double2 and Double4, so a lane equals the
+// in the same order for double and Double2, so a lane equals the
 // single result bit for bit.
 template <typename T>
 __attribute__((always_inline)) inline void FastAtan2Core(const T& y, const T& x,
@@ -146,14 +146,6 @@ inline Double2 FastAtan2(Double2 y, Double2 x) {
   Double2 angle;
   fast_atan2_detail::FastAtan2Core(y, x, &angle);
   return angle;
-}
-
-// The same for four pairs, into *angles (by reference: a Double4 is not
-// passed in registers where AVX is off).
-__attribute__((always_inline)) inline void FastAtan2(const Double4& y,
-                                                     const Double4& x,
-                                                     Double4* angles) {
-  fast_atan2_detail::FastAtan2Core(y, x, angles);
 }
 
 // atan2 in degrees of four pairs given as squares: {atan2(y[i], x[i])}

@@ -88,9 +88,6 @@ inline Double2 Max(Double2 a, Double2 b) {
 inline Double2 Clamp(Double2 v, Double2 lo, Double2 hi) {
   return Min(Max(v, lo), hi);
 }
-inline Double2 Sqrt(Double2 v) {
-  return Double2{std::sqrt(v[0]), std::sqrt(v[1])};
-}
 // The smaller and the larger of the two lanes.
 inline double LaneMin(Double2 v) { return v[1] < v[0] ? v[1] : v[0]; }
 inline double LaneMax(Double2 v) { return v[1] > v[0] ? v[1] : v[0]; }

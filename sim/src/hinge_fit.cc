@@ -33,18 +33,17 @@ HingeFitResult FitOne(const Hinge& hinge, const ik::Quat& target) {
 
 // At most kMaxFitHinges hinges, so the Gauss-Newton step below has
 // fixed-size storage: no allocation per step.
-constexpr int kMaxHinges = kMaxFitHinges;
-using Jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxHinges>;
+using Jacobian = Eigen::Matrix<double, 3, Eigen::Dynamic, 0, 3, kMaxFitHinges>;
 using Normal = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
-                             kMaxHinges, kMaxHinges>;
-using Step = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxHinges, 1>;
+                             kMaxFitHinges, kMaxFitHinges>;
+using Step = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFitHinges, 1>;
 
 // Projected Gauss-Newton on the body-frame rotation error.
 HingeFitResult Refine(const std::vector<Hinge>& hinges, const ik::Quat& target,
                       std::vector<double> angles) {
   const int n = static_cast<int>(hinges.size());
   for (int k = 0; k < n; ++k) angles[k] = Clamp(angles[k], hinges[k]);
-  ik::Quat turns[kMaxHinges];  // each hinge's rotation at `angles`
+  ik::Quat turns[kMaxFitHinges];  // each hinge's rotation at `angles`
   for (int iter = 0; iter < kMaxIterations; ++iter) {
     ik::Quat current(1, 0, 0, 0);
     for (int k = 0; k < n; ++k) {

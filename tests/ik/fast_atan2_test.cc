@@ -60,36 +60,6 @@ TEST(FastAtan2, PairLanesEqualTheSingleResultBitForBit) {
   }
 }
 
-// FastAtan2 of four pairs, compiled for AVX (one 256-bit register).
-__attribute__((target("avx"))) void FastAtan2WithAvx(const Double4& y,
-                                                     const Double4& x,
-                                                     Double4* angles) {
-  FastAtan2(y, x, angles);
-}
-
-// Four lanes, with and without AVX, equal the single results bit for bit
-// (the analytic arm IK runs as either, depending on the CPU).
-TEST(FastAtan2, QuadLanesEqualTheSingleResultWithAndWithoutAvx) {
-  std::mt19937 rng(13);
-  std::uniform_real_distribution<double> value(-3, 3);
-  const bool avx = __builtin_cpu_supports("avx");
-  for (int i = 0; i < 10000; ++i) {
-    const Double4 y = {value(rng), value(rng), value(rng), -0.0};
-    const Double4 x = {value(rng), value(rng), -0.0, value(rng)};
-    Double4 plain, with_avx;
-    FastAtan2(y, x, &plain);
-    if (avx) FastAtan2WithAvx(y, x, &with_avx);
-    for (int lane = 0; lane < 4; ++lane) {
-      const double single = FastAtan2(y[lane], x[lane]);
-      EXPECT_EQ(std::memcmp(&single, &plain[lane], sizeof single), 0);
-      if (avx) {
-        EXPECT_EQ(std::memcmp(&single, &with_avx[lane], sizeof single), 0);
-      }
-    }
-  }
-  if (!avx) GTEST_SKIP() << "no AVX on this CPU: only the SSE2 lanes tested";
-}
-
 constexpr double kRadToDeg = 180 / M_PI;
 
 TEST(FastAtan2DegFromSquares, MatchesStdAtan2InEveryOctant) {
