@@ -58,7 +58,6 @@ namespace objik::ik::internal {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-constexpr double kRadToDeg = 180.0 / M_PI;
 // Human elbow: a 1-DOF hinge from straight to 150° flexion (SPEC §6 step 5).
 constexpr double kMaxElbowFlexDeg = 150;
 const double kCosMaxElbowFlex = std::cos(kMaxElbowFlexDeg * kDegToRad);
@@ -105,30 +104,26 @@ struct Elbow {
 
 // Elbow by the law of cosines (SPEC §6 step 2), in cosines and sines of
 // half angles only: the hinge quaternion needs half the turn, and
-// sin β = 2 sin(β/2) cos(β/2).
-Elbow SolveElbow(const AnalyticRig& rig, double c2) {
+// sin β = 2 sin(β/2) cos(β/2). x_U and z_U are left at the wrist and at
+// x × e, not yet unit (UnitFrames); their squared lengths are returned.
+Elbow SolveElbow(const AnalyticRig& rig, double c2, double* reach2,
+                 double* side2) {
   Elbow elbow;
   // unreachable: stretched (β = 0); too close: folded to the limit
   elbow.cos_beta = BranchFreeClamp(c2 * rig.beta_scale - rig.beta_offset,
                                    kCosMaxElbowFlex, 1.0);
-  const double half_c = std::sqrt(0.5 + 0.5 * elbow.cos_beta);
-  const double half_s = std::sqrt(0.5 - 0.5 * elbow.cos_beta);
-  elbow.sin_beta = 2 * half_c * half_s;
+  Double2 half;  // cos, sin of β/2
+  SqrtOf(0.5 + Double2{0.5, -0.5} * elbow.cos_beta, &half);
+  elbow.sin_beta = 2 * half[0] * half[1];
   // the hinge turn φ = φ0 + β from the rest place, halved
-  elbow.turn_c = rig.half_c * half_c - rig.half_s * half_s;
-  elbow.turn_s = rig.half_s * half_c + rig.half_c * half_s;
-  const Vec3 p_UW = rig.wrist_U.At(elbow.cos_beta, elbow.sin_beta);
-  // the triangle: x along the wrist, z = x × e made unit (⟂ x and e)
-  const Vec3 side = rig.wrist_x_hinge.At(elbow.cos_beta, elbow.sin_beta);
-  const double reach2 = glm::dot(p_UW, p_UW);
-  const double side2 = glm::dot(side, side);
+  elbow.turn_c = rig.half_c * half[0] - rig.half_s * half[1];
+  elbow.turn_s = rig.half_s * half[0] + rig.half_c * half[1];
+  elbow.x_U = rig.wrist_U.At(elbow.cos_beta, elbow.sin_beta);
+  elbow.z_U = rig.wrist_x_hinge.At(elbow.cos_beta, elbow.sin_beta);
+  *reach2 = glm::dot(elbow.x_U, elbow.x_U);
+  *side2 = glm::dot(elbow.z_U, elbow.z_U);
   // e within kDegenerate of x: |x × e| = |side| / reach
-  if (!(side2 >= kDegenerate * kDegenerate * reach2)) return elbow;
-  elbow.reach = std::sqrt(reach2);
-  elbow.x_U = p_UW * (1 / elbow.reach);
-  elbow.z_U = side * (1 / std::sqrt(side2));
-  elbow.y_U = glm::cross(elbow.z_U, elbow.x_U);
-  elbow.ok = true;
+  elbow.ok = *side2 >= kDegenerate * kDegenerate * *reach2;
   return elbow;
 }
 
@@ -142,24 +137,40 @@ struct SwivelCircle {
 
 // The elbow's circle about n: ψ = 0 below the line, ψ = 90° outward. From
 // p_ST = c·n and c² directly: (up · p_ST) p_ST − c² up = c² (−up made ⟂ n).
-SwivelCircle MakeSwivelCircle(const ArmIkJob& job, const Vec3& p_ST,
-                              double c2) {
+// n and down are left at p_ST and c² d0 (or the fallback's length), not
+// yet unit (UnitFrames); the squared length of down is returned.
+SwivelCircle MakeSwivelCircle(const ArmIkJob& job, const Vec3& p_ST, double c2,
+                              double* down2) {
   SwivelCircle circle;
-  circle.n = p_ST * (1 / std::sqrt(c2));
+  circle.n = p_ST;
   const Vec3& up = job.axes.up;
-  Vec3 down = glm::dot(up, p_ST) * p_ST - c2 * up;
-  double down2 = glm::dot(down, down);
-  if (down2 < kVerticalSine * kVerticalSine * c2 * c2) {
+  circle.down = glm::dot(up, p_ST) * p_ST - c2 * up;
+  *down2 = glm::dot(circle.down, circle.down);
+  if (*down2 < kVerticalSine * kVerticalSine * c2 * c2) {
     // straight above or below: the limit for a target nudged forward
-    down = glm::dot(up, circle.n) * job.axes.forward;
-    down -= glm::dot(down, circle.n) * circle.n;
-    down2 = glm::dot(down, down);
+    circle.down = glm::dot(up, p_ST) * job.axes.forward;
+    circle.down -= (glm::dot(circle.down, p_ST) / c2) * p_ST;
+    *down2 = glm::dot(circle.down, circle.down);
   }
-  circle.down = down * (1 / std::sqrt(down2));
   circle.side = job.arm == Arm::kLeft ? -1.0 : 1.0;
-  // about −n for the right arm, +n for the left
-  circle.out = circle.side * glm::cross(circle.down, circle.n);
   return circle;
+}
+
+// The arm triangle's and the circle's axes made unit: one square root and
+// one division for the four lengths (|shoulder → wrist|, |x × e|, c, |d0|).
+void UnitFrames(double reach2, double side2, double c2, double down2,
+                Elbow* elbow, SwivelCircle* circle) {
+  Double4 length;
+  SqrtOf(Double4{reach2, side2, c2, down2}, &length);
+  const Double4 inv = 1 / length;
+  elbow->reach = length[0];
+  elbow->x_U *= inv[0];
+  elbow->z_U *= inv[1];
+  elbow->y_U = glm::cross(elbow->z_U, elbow->x_U);
+  circle->n *= inv[2];
+  circle->down *= inv[3];
+  // about −n for the right arm, +n for the left
+  circle->out = circle->side * glm::cross(circle->down, circle->n);
 }
 
 // The wrist angles as the arm swivels. A world vector w seen in the arm
@@ -256,10 +267,12 @@ void FlexAndAcross(const ArmIkJob& job, const AnalyticRig& rig,
   const Vec3 inward = -circle.side * job.axes.right;  // −right: right arm
   const double across_sin =
       BranchFreeClamp(glm::dot(circle.n, inward), -1.0, 1.0);
-  const Double2 deg =
-      FastAtan2(Double2{std::sqrt(glm::dot(u_x_v, u_x_v)), across_sin},
-                Double2{u_v, std::sqrt(1 - across_sin * across_sin)}) *
-      kRadToDeg;
+  const double across_sin2 = across_sin * across_sin;
+  // (from the squares: |u × v| ≥ 0 and √(1 − sin²) ≥ 0 need no root)
+  Double2 deg;
+  FastAtan2DegFromSquares(Double2{glm::dot(u_x_v, u_x_v), across_sin2},
+                          Double2{u_v * u_v, 1 - across_sin2},
+                          Double2{1, across_sin}, Double2{u_v, 1}, &deg);
   *flex_deg = deg[0];
   *across_swivel_deg = AcrossBodySwivelDeg(deg[1]);
 }
@@ -312,24 +325,30 @@ void SwivelCosSin(double swivel_deg, Double2* cos_out, Double2* sin_out) {
 
 // The upper arm at ψ = 0: R0 takes the arm triangle of U onto the arm plane
 // (x = n: the wrist on the line toward the target, z = d0, y = d0 × n).
-Quat UpperArmAtZero(const Elbow& elbow, const SwivelCircle& circle) {
+glm::dmat3 UpperArmAtZero(const Elbow& elbow, const SwivelCircle& circle) {
   const glm::dmat3 plane_W(circle.n, circle.side * circle.out, circle.down);
   const glm::dmat3 triangle_U(elbow.x_U, elbow.y_U, elbow.z_U);
-  return QuatFromFrame(plane_W * glm::transpose(triangle_U));
+  return plane_W * glm::transpose(triangle_U);
 }
 
 // Steps 1 + 3 + swivel, and the result: the pose at ψ (the upper arm turned
 // from R0 about m = −side · n), positions and angles as FinishArmIkResult
 // has them.
 void FillResult(const ArmIkJob& job, const AnalyticRig& rig, const Elbow& elbow,
-                const SwivelCircle& circle, const WristOnCircle& wrist,
-                double swivel_deg, ArmIkResult* result) {
+                const SwivelCircle& circle, const glm::dmat3& hand_W,
+                const WristOnCircle& wrist, double swivel_deg,
+                ArmIkResult* result) {
   Double2 cos_swivel, sin_swivel;  // of ψ/2, of ψ
   SwivelCosSin(swivel_deg, &cos_swivel, &sin_swivel);
   const double ch = cos_swivel[0], sh = sin_swivel[0];
   const Vec3 m = (-circle.side * sh) * circle.n;
   ArmPose& pose = result->pose;
-  pose.R_WU = Quat(ch, m.x, m.y, m.z) * UpperArmAtZero(elbow, circle);
+  // R0 and the hand (the rotation taking the rig's hand axes onto the
+  // desired ones) in one pair
+  Quat upper_at_zero;
+  QuatsFromFrames(UpperArmAtZero(elbow, circle), hand_W * rig.hand_frame_T,
+                  &upper_at_zero, &pose.R_WH);
+  pose.R_WU = Quat(ch, m.x, m.y, m.z) * upper_at_zero;
   pose.R_WF =
       pose.R_WU * (elbow.turn_c * rig.fore_c + elbow.turn_s * rig.fore_s);
   // positions (ArmForward); the wrist lies on the line toward the target
@@ -375,20 +394,20 @@ SolveAnalytic(const ArmIkJob& job) {
   const Vec3 p_ST = job.p_WT - job.p_WS;
   const double c2 = glm::dot(p_ST, p_ST);  // > 0 (validated)
   // step 2: elbow flexion and the arm triangle
-  const Elbow elbow = SolveElbow(rig, c2);
+  double reach2, side2, down2;
+  Elbow elbow = SolveElbow(rig, c2, &reach2, &side2);
   if (!elbow.ok) return result;  // kInvalidInput
   // steps 1 + 3: the swivel circle (ψ = 0 is where the thesis's steps end)
-  const SwivelCircle circle = MakeSwivelCircle(job, p_ST, c2);
+  SwivelCircle circle = MakeSwivelCircle(job, p_ST, c2, &down2);
+  UnitFrames(reach2, side2, c2, down2, &elbow, &circle);
   // step 4: the swivel, then the pose; the hand lies on the contact frame
-  // (the rotation taking the rig's hand axes onto the desired ones)
   const glm::dmat3 hand_W = HandFrame(job);
-  result.pose.R_WH = QuatFromFrame(hand_W * rig.hand_frame_T);
   const WristOnCircle wrist = MakeWristOnCircle(rig, elbow, circle, hand_W);
   double across_swivel_deg;
   FlexAndAcross(job, rig, elbow, circle, &result.elbow_flex_deg,
                 &across_swivel_deg);
   const double swivel_deg = ChooseSwivel(wrist, across_swivel_deg);
-  FillResult(job, rig, elbow, circle, wrist, swivel_deg, &result);
+  FillResult(job, rig, elbow, circle, hand_W, wrist, swivel_deg, &result);
   return result;
 }
 

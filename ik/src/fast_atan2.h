@@ -159,6 +159,13 @@ __attribute__((always_inline)) inline void FastAtan2DegFromSquares(
   fast_atan2_detail::FastAtan2SquaresCore(y2, x2, y, x, 180 / M_PI, degrees);
 }
 
+// The same for two pairs, each lane equal to the four-lane version's.
+__attribute__((always_inline)) inline void FastAtan2DegFromSquares(
+    const Double2& y2, const Double2& x2, const Double2& y, const Double2& x,
+    Double2* degrees) {
+  fast_atan2_detail::FastAtan2SquaresCore(y2, x2, y, x, 180 / M_PI, degrees);
+}
+
 }  // namespace objik::ik::internal
 
 #endif  // OBJIK_IK_SRC_FAST_ATAN2_H_

@@ -10,6 +10,10 @@
 #include <cstdint>
 #include <cstring>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>  // part of every x86-64 target
+#endif
+
 namespace objik::ik::internal {
 
 typedef double Double2 __attribute__((vector_size(16)));
@@ -67,6 +71,12 @@ inline void SqrtOf(const V& v, V* out) {
   }
 }
 inline void SqrtOf(double v, double* out) { *out = std::sqrt(v); }
+#if defined(__SSE2__)
+// (GCC leaves the two-lane loop as two scalar roots)
+inline void SqrtOf(const Double2& v, Double2* out) {
+  *out = reinterpret_cast<Double2>(_mm_sqrt_pd(reinterpret_cast<__m128d>(v)));
+}
+#endif
 
 // The same returning the value, for Double2.
 inline Double2 Abs(Double2 v) {

@@ -70,12 +70,12 @@ struct WristSamples {
 // The smallest swivel in [kMinSwivelDeg, kMaxSwivelDeg] at which both
 // linearly interpolated wrist angles lie within the allowed deviation of the
 // functional position (extension deviations are measured the short way
-// round ±180° at the middle of the range). The band (in units of the allowed deviation) is widened to
-// max(1, m + kBandMargin), m the smallest reachable larger-of-the-two
-// deviation: when no swivel is inside, the smallest swivel within
-// kBandMargin of the best compromise is taken. The margin keeps the choice
-// continuous: a band that touches the deviations at one point only (level
-// = m) would jump between the range ends when the deviations are nearly
+// round ±180° at the middle of the range). The band (in units of the allowed
+// deviation) is widened to max(1, m + kBandMargin), m the smallest reachable
+// larger-of-the-two deviation: when no swivel is inside, the smallest swivel
+// within kBandMargin of the best compromise is taken. The margin keeps the
+// choice continuous: a band that touches the deviations at one point only
+// (level = m) would jump between the range ends when the deviations are nearly
 // flat in the swivel.
 inline double WristSwivelDeg(const WristSamples& samples);
 
@@ -106,6 +106,7 @@ struct Lines {
   Double2 at0;        // g(0)
   Double2 slope;      // g(1) − g(0)
   Double2 inv_slope;  // 1 / slope (±inf when flat)
+  Double2 meets;      // the t where e = u and where e = −u (unclamped)
 };
 
 // Wraps angle differences in [−360°, 360°] into [−180°, 180°].
@@ -128,8 +129,14 @@ inline Lines NormalisedDeviations(const WristSamples& samples) {
   const Double2 step_deg = Wrap180(at_max - at_min);
   const Double2 at0_deg =
       Wrap180(at_min - kFunctional + 0.5 * step_deg) - 0.5 * step_deg;
+  const Double2 at0 = at0_deg * kInvAllowed;
   const Double2 slope = step_deg * kInvAllowed;
-  return {at0_deg * kInvAllowed, slope, 1 / slope};
+  // 1 / slope and the meeting points in one division
+  const Double4 quotients =
+      Double4{1, 1, at0[1] - at0[0], -at0[1] - at0[0]} /
+      Double4{slope[0], slope[1], slope[0] - slope[1], slope[0] + slope[1]};
+  return {at0, slope, Double2{quotients[0], quotients[1]},
+          Double2{quotients[2], quotients[3]}};
 }
 
 // t clamped to [0, 1] lane-wise; NaN (0 / 0) becomes 0.
@@ -150,10 +157,7 @@ inline Double2 Deviation(const Lines& g, Double2 t) {
 inline double MinimaxDeviation(const Lines& g) {
   const Double2 ends = {0, 1};
   const Double2 zeros = Clamp01(-g.at0 * g.inv_slope);  // e = 0, u = 0
-  // e = u, e = −u
-  const Double2 meets =
-      Clamp01(Double2{g.at0[1] - g.at0[0], -g.at0[1] - g.at0[0]} /
-              Double2{g.slope[0] - g.slope[1], g.slope[0] + g.slope[1]});
+  const Double2 meets = Clamp01(g.meets);               // e = u, e = −u
   return LaneMin(
       Min(Deviation(g, ends), Min(Deviation(g, zeros), Deviation(g, meets))));
 }

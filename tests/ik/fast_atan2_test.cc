@@ -96,6 +96,24 @@ TEST(FastAtan2DegFromSquares, TakesTheSignsFromYAndX) {
   }
 }
 
+TEST(FastAtan2DegFromSquares, TwoLanesEqualTheFourLaneVersion) {
+  std::mt19937 rng(15);
+  std::uniform_real_distribution<double> coordinate(-3, 3);
+  for (int i = 0; i < 10000; ++i) {
+    const Double2 y = {coordinate(rng), coordinate(rng)};
+    const Double2 x = {coordinate(rng), coordinate(rng)};
+    Double2 pair;
+    FastAtan2DegFromSquares(y * y, x * x, y, x, &pair);
+    const Double4 y4 = {y[0], y[1], 0, 0}, x4 = {x[0], x[1], 1, 1};
+    Double4 four;
+    FastAtan2DegFromSquares(y4 * y4, x4 * x4, y4, x4, &four);
+    for (int lane = 0; lane < 2; ++lane) {
+      EXPECT_EQ(std::memcmp(&pair[lane], &four[lane], sizeof(double)), 0)
+          << y[lane] << ", " << x[lane];
+    }
+  }
+}
+
 TEST(BranchFreeClamp, ClampsAndSendsNanToTheLowerBound) {
   // (volatile: the compiler folds the intrinsics on a constant NaN
   // differently from what the instructions do)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <glm/gtc/quaternion.hpp>
 #include <random>
 
@@ -32,6 +33,22 @@ TEST(QuatFromFrame, AgreesWithGlmQuatCastOnRandomRotations) {
     ++cases_seen[std::max_element(abs, abs + 4) - abs];
   }
   for (int k = 0; k < 4; ++k) EXPECT_GT(cases_seen[k], 1000) << "case " << k;
+}
+
+TEST(QuatsFromFrames, EachEqualsQuatFromFrameBitForBit) {
+  std::mt19937 rng(6);
+  std::normal_distribution<double> gauss(0, 1);
+  for (int i = 0; i < 5000; ++i) {
+    const glm::dmat3 a = glm::mat3_cast(
+        glm::normalize(Quat(gauss(rng), gauss(rng), gauss(rng), gauss(rng))));
+    const glm::dmat3 b = glm::mat3_cast(
+        glm::normalize(Quat(gauss(rng), gauss(rng), gauss(rng), gauss(rng))));
+    Quat q_a, q_b;
+    QuatsFromFrames(a, b, &q_a, &q_b);
+    const Quat single_a = QuatFromFrame(a), single_b = QuatFromFrame(b);
+    EXPECT_EQ(std::memcmp(&q_a, &single_a, sizeof q_a), 0);
+    EXPECT_EQ(std::memcmp(&q_b, &single_b, sizeof q_b), 0);
+  }
 }
 
 TEST(QuatFromFrame, HalfTurnsAboutEachAxis) {
