@@ -240,6 +240,34 @@ Lanes3 NeutralAt(const WristOnCircle& w, const InPlane& v, Double2 cos_psi,
           m[0][2] * t_x + m[1][2] * t_y + m[2][2] * t_z};
 }
 
+// The same as a function of the swivel, l(ψ) = fixed + cos ψ·at_cos +
+// sin ψ·at_sin, its coefficients found before ψ is: the final wrist angles
+// then wait on the chosen ψ for two multiply-adds only.
+struct LinearInSwivel {
+  Lanes3 fixed, at_cos, at_sin;
+};
+
+LinearInSwivel NeutralInSwivel(const WristOnCircle& w, const InPlane& v) {
+  const glm::dmat3& m = w.neutral_T;
+  LinearInSwivel f;
+  // t = (v.n, side (cos ψ v.out − sin ψ v.down), cos ψ v.down + sin ψ v.out)
+  const Double2 out_y = w.side * v.out, down_y = -w.side * v.down;
+  f.fixed = {m[0][0] * v.n, m[0][1] * v.n, m[0][2] * v.n};
+  f.at_cos = {m[1][0] * out_y + m[2][0] * v.down,
+              m[1][1] * out_y + m[2][1] * v.down,
+              m[1][2] * out_y + m[2][2] * v.down};
+  f.at_sin = {m[1][0] * down_y + m[2][0] * v.out,
+              m[1][1] * down_y + m[2][1] * v.out,
+              m[1][2] * down_y + m[2][2] * v.out};
+  return f;
+}
+
+Lanes3 At(const LinearInSwivel& f, double cos_psi, double sin_psi) {
+  return {f.fixed.x + cos_psi * f.at_cos.x + sin_psi * f.at_sin.x,
+          f.fixed.y + cos_psi * f.at_cos.y + sin_psi * f.at_sin.y,
+          f.fixed.z + cos_psi * f.at_cos.z + sin_psi * f.at_sin.z};
+}
+
 // Hand twist about its long axis (ComputeWristAngles: what is left of the
 // hand relative to the neutral hand after the shortest swing S taking the
 // long axis L onto l), from l and the back axis b seen from the neutral
@@ -336,8 +364,8 @@ glm::dmat3 UpperArmAtZero(const Elbow& elbow, const SwivelCircle& circle) {
 // has them.
 void FillResult(const ArmIkJob& job, const AnalyticRig& rig, const Elbow& elbow,
                 const SwivelCircle& circle, const glm::dmat3& hand_W,
-                const WristOnCircle& wrist, double swivel_deg,
-                ArmIkResult* result) {
+                const WristOnCircle& wrist, const LinearInSwivel& hand_axes,
+                double swivel_deg, ArmIkResult* result) {
   Double2 cos_swivel, sin_swivel;  // of ψ/2, of ψ
   SwivelCosSin(swivel_deg, &cos_swivel, &sin_swivel);
   const double ch = cos_swivel[0], sh = sin_swivel[0];
@@ -363,7 +391,7 @@ void FillResult(const ArmIkJob& job, const AnalyticRig& rig, const Elbow& elbow,
   // final wrist angles (ComputeWristAngles) at the chosen swivel: the long
   // axis in lane 0, the back-of-hand axis in lane 1
   const double cos_psi = cos_swivel[1], sin_psi = sin_swivel[1];
-  const Lanes3 hb = NeutralAt(wrist, wrist.hb, Splat(cos_psi), Splat(sin_psi));
+  const Lanes3 hb = At(hand_axes, cos_psi, sin_psi);
   const Vec3 l(hb.x[0], hb.y[0], hb.z[0]);
   const Vec3 b(hb.x[1], hb.y[1], hb.z[1]);
   double sin_t, cos_t;
@@ -380,13 +408,17 @@ void FillResult(const ArmIkJob& job, const AnalyticRig& rig, const Elbow& elbow,
 
 }  // namespace
 
-// Compiled twice, for FMA (with AVX: a Double4 in one register, a·b + c
-// in one rounding) and for the baseline instruction set, chosen when the
-// program loads. The two agree to a few ulp; a given build on a given CPU
-// kind always gives the same bits (as glibc's libm, which also picks FMA
-// variants at load time). Both run under valgrind (checked with callgrind
-// over objik_bench's BM_ArmIk).
-__attribute__((target_clones("fma", "default"), flatten)) ArmIkResult
+// Compiled three times, chosen when the program loads: for x86-64-v4
+// (AVX-512: twice the vector registers, so about half the spills), for
+// FMA (with AVX: a Double4 in one register, a·b + c in one rounding) and
+// for the baseline instruction set. The FMA builds agree with the baseline
+// to a few ulp (and gave the same bits as each other over objik_bench's
+// targets); a given build on a given CPU kind always gives the same bits
+// (as glibc's libm, which also picks FMA variants at load time). All run
+// under valgrind, which hides AVX-512 and so runs the FMA build (checked
+// with callgrind over objik_bench's BM_ArmIk).
+__attribute__((target_clones("arch=x86-64-v4", "fma", "default"), flatten))
+ArmIkResult
 SolveAnalytic(const ArmIkJob& job) {
   ArmIkResult result;
   const AnalyticRig& rig = AnalyticRigOf(job.rig);
@@ -406,8 +438,10 @@ SolveAnalytic(const ArmIkJob& job) {
   double across_swivel_deg;
   FlexAndAcross(job, rig, elbow, circle, &result.elbow_flex_deg,
                 &across_swivel_deg);
+  const LinearInSwivel hand_axes = NeutralInSwivel(wrist, wrist.hb);
   const double swivel_deg = ChooseSwivel(wrist, across_swivel_deg);
-  FillResult(job, rig, elbow, circle, hand_W, wrist, swivel_deg, &result);
+  FillResult(job, rig, elbow, circle, hand_W, wrist, hand_axes, swivel_deg,
+             &result);
   return result;
 }
 
