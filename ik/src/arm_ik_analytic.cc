@@ -105,14 +105,18 @@ struct Elbow {
 // Elbow by the law of cosines (SPEC §6 step 2), in cosines and sines of
 // half angles only: the hinge quaternion needs half the turn, and
 // sin β = 2 sin(β/2) cos(β/2). x_U and z_U are left at the wrist and at
-// x × e, not yet unit (UnitFrames); their squared lengths are returned.
+// x × e, not yet unit (UnitFrames); their squared lengths are returned,
+// from cos β alone (so the roots that make them unit need not wait on the
+// half angles).
 Elbow SolveElbow(const AnalyticRig& rig, double c2, double* reach2,
                  double* side2) {
   Elbow elbow;
   // unreachable: stretched (β = 0); too close: folded to the limit
   elbow.cos_beta = BranchFreeClamp(c2 * rig.beta_scale - rig.beta_offset,
                                    kCosMaxElbowFlex, 1.0);
-  Double2 half;  // cos, sin of β/2
+  *reach2 = rig.reach2_fixed + rig.reach2_cos * elbow.cos_beta;
+  *side2 = *reach2 - rig.wrist_along_hinge2;  // |x × e|², e unit
+  Double2 half;                               // cos, sin of β/2
   SqrtOf(0.5 + Double2{0.5, -0.5} * elbow.cos_beta, &half);
   elbow.sin_beta = 2 * half[0] * half[1];
   // the hinge turn φ = φ0 + β from the rest place, halved
@@ -120,10 +124,10 @@ Elbow SolveElbow(const AnalyticRig& rig, double c2, double* reach2,
   elbow.turn_s = rig.half_s * half[0] + rig.half_c * half[1];
   elbow.x_U = rig.wrist_U.At(elbow.cos_beta, elbow.sin_beta);
   elbow.z_U = rig.wrist_x_hinge.At(elbow.cos_beta, elbow.sin_beta);
-  *reach2 = glm::dot(elbow.x_U, elbow.x_U);
-  *side2 = glm::dot(elbow.z_U, elbow.z_U);
-  // e within kDegenerate of x: |x × e| = |side| / reach
-  elbow.ok = *side2 >= kDegenerate * kDegenerate * *reach2;
+  // e within kDegenerate of x: |x × e| = |side| / reach (checked on the
+  // vector itself, which the rounding of the difference above could hide)
+  elbow.ok = glm::dot(elbow.z_U, elbow.z_U) >=
+             kDegenerate * kDegenerate * glm::dot(elbow.x_U, elbow.x_U);
   return elbow;
 }
 

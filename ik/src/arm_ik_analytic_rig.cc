@@ -71,6 +71,11 @@ void MakeHinge(const ArmRig& rig, AnalyticRig* out) {
   // cos β = ((c² − a² − b²) / (2ab) − k) / r
   out->beta_scale = 1 / (2 * a * b * r);
   out->beta_offset = (a * a + b * b + 2 * a * b * k) * out->beta_scale;
+  // |a·u + b·v|² = a² + b² + 2ab·u·v; turning about the unit e keeps v · e
+  out->reach2_fixed = a * a + b * b + 2 * a * b * k;
+  out->reach2_cos = 2 * a * b * r;
+  const double along = a * glm::dot(u, e) + b * e_v;
+  out->wrist_along_hinge2 = along * along;
   const double norm = 1 / std::sqrt(2 * (1 + cos_phi0));  // cos φ0 > −1
   out->half_c = (1 + cos_phi0) * norm;
   out->half_s = sin_phi0 * norm;

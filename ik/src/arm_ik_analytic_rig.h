@@ -37,6 +37,11 @@ struct AnalyticRig {
   // cos β = c² · beta_scale − beta_offset (law of cosines)
   double beta_scale;
   double beta_offset;
+  // |shoulder → wrist|² = reach2_fixed + reach2_cos · cos β, and the part
+  // of it along the hinge, (p_UW · hinge_U)², the same at every β
+  double reach2_fixed;
+  double reach2_cos;
+  double wrist_along_hinge2;
   // cos, sin of φ0 / 2
   double half_c;
   double half_s;

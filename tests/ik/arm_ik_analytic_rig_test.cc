@@ -92,5 +92,27 @@ TEST(AnalyticRigTable, RigConstantsReproduceTheRigsOwnRotations) {
             1e-12);
 }
 
+TEST(AnalyticRigTable, ReachLengthsFollowFromTheFlexionAlone) {
+  // the hinge of the test rig, and one tilted 20° off ⟂ the bones
+  ArmRig tilted = testing::RightArmRig(20);
+  tilted.elbow_axis_F =
+      glm::angleAxis(glm::radians(20.0), Vec3(0, 0, 1)) * tilted.elbow_axis_F;
+  for (const ArmRig& rig : {testing::RightArmRig(20), tilted}) {
+    const internal::AnalyticRig constants = internal::MakeAnalyticRig(rig);
+    ASSERT_TRUE(constants.ok);
+    for (double beta_deg = 0; beta_deg <= 150; beta_deg += 7.5) {
+      const double c = std::cos(glm::radians(beta_deg));
+      const double s = std::sin(glm::radians(beta_deg));
+      const Vec3 wrist = constants.wrist_U.At(c, s);
+      const Vec3 side = constants.wrist_x_hinge.At(c, s);
+      const double reach2 = constants.reach2_fixed + constants.reach2_cos * c;
+      EXPECT_NEAR(reach2, glm::dot(wrist, wrist), 1e-15) << beta_deg;
+      EXPECT_NEAR(reach2 - constants.wrist_along_hinge2, glm::dot(side, side),
+                  1e-15)
+          << beta_deg;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace objik::ik
