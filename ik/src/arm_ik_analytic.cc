@@ -137,6 +137,7 @@ struct SwivelCircle {
   Vec3 down{0.0};   // elbow direction at ψ = 0 (d0), unit, ⟂ n
   Vec3 out{0.0};    // elbow direction at ψ = 90°, unit, ⟂ n and down
   double side = 1;  // +1 right arm, −1 left: down × n = side · out
+  double inv_c = 0, inv_down = 0;  // 1 / the lengths n, down were made unit by
 };
 
 // The elbow's circle about n: ψ = 0 below the line, ψ = 90° outward. From
@@ -171,6 +172,8 @@ void UnitFrames(double reach2, double side2, double c2, double down2,
   elbow->x_U *= inv[0];
   elbow->z_U *= inv[1];
   elbow->y_U = glm::cross(elbow->z_U, elbow->x_U);
+  circle->inv_c = inv[2];
+  circle->inv_down = inv[3];
   circle->n *= inv[2];
   circle->down *= inv[3];
   // about −n for the right arm, +n for the left
@@ -202,17 +205,29 @@ glm::dmat3 HandFrame(const ArmIkJob& job) {
   return glm::dmat3(x, y, glm::cross(x, y));
 }
 
-WristOnCircle MakeWristOnCircle(const AnalyticRig& rig, const Elbow& elbow,
-                                const SwivelCircle& circle,
-                                const glm::dmat3& hand_W) {
-  WristOnCircle w;
+// The desired long (lane 0) and back (lane 1) axes along n, down and out
+// times c, |down| and c·|down|, from the circle before it is made unit (so
+// they need not wait on the roots): with n = p_ST / c and down = d / |d|,
+// w · out = side · w · (down × n) = side · d · (p_ST × w) / (c |d|).
+InPlane HandOnCircleUnscaled(const SwivelCircle& unscaled,
+                             const glm::dmat3& hand_W) {
   const Vec3& h = hand_W[0];
   const Vec3& b = hand_W[1];
-  const double h_n = glm::dot(h, circle.n), b_n = glm::dot(b, circle.n);
-  const double h_d = glm::dot(h, circle.down), b_d = glm::dot(b, circle.down);
-  const double h_o = glm::dot(h, circle.out), b_o = glm::dot(b, circle.out);
-  w.h = {Splat(h_n), Splat(h_d), Splat(h_o)};
-  w.hb = {Double2{h_n, b_n}, Double2{h_d, b_d}, Double2{h_o, b_o}};
+  const Vec3& p = unscaled.n;
+  const Vec3& d = unscaled.down;
+  return {Double2{glm::dot(h, p), glm::dot(b, p)},
+          Double2{glm::dot(h, d), glm::dot(b, d)},
+          unscaled.side * Double2{glm::dot(d, glm::cross(p, h)),
+                                  glm::dot(d, glm::cross(p, b))}};
+}
+
+WristOnCircle MakeWristOnCircle(const AnalyticRig& rig, const Elbow& elbow,
+                                const SwivelCircle& circle,
+                                const InPlane& hand_unscaled) {
+  WristOnCircle w;
+  w.hb = {hand_unscaled.n * circle.inv_c, hand_unscaled.down * circle.inv_down,
+          hand_unscaled.out * (circle.inv_c * circle.inv_down)};
+  w.h = {Splat(w.hb.n[0]), Splat(w.hb.down[0]), Splat(w.hb.out[0])};
   w.side = circle.side;
   // the neutral hand R_WF · R_FH_rest, seen from the arm triangle
   const double cos_phi =
@@ -435,10 +450,12 @@ SolveAnalytic(const ArmIkJob& job) {
   if (!elbow.ok) return result;  // kInvalidInput
   // steps 1 + 3: the swivel circle (ψ = 0 is where the thesis's steps end)
   SwivelCircle circle = MakeSwivelCircle(job, p_ST, c2, &down2);
-  UnitFrames(reach2, side2, c2, down2, &elbow, &circle);
   // step 4: the swivel, then the pose; the hand lies on the contact frame
   const glm::dmat3 hand_W = HandFrame(job);
-  const WristOnCircle wrist = MakeWristOnCircle(rig, elbow, circle, hand_W);
+  const InPlane hand_unscaled = HandOnCircleUnscaled(circle, hand_W);
+  UnitFrames(reach2, side2, c2, down2, &elbow, &circle);
+  const WristOnCircle wrist =
+      MakeWristOnCircle(rig, elbow, circle, hand_unscaled);
   double across_swivel_deg;
   FlexAndAcross(job, rig, elbow, circle, &result.elbow_flex_deg,
                 &across_swivel_deg);
