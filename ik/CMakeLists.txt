@@ -7,3 +7,8 @@ target_link_libraries(objik_ik PUBLIC glm::glm Eigen3::Eigen)
 target_compile_definitions(objik_ik PUBLIC GLM_ENABLE_EXPERIMENTAL)
 # std::sqrt without the errno branch (nothing here reads errno)
 target_compile_options(objik_ik PRIVATE -fno-math-errno)
+# The analytic solve is one long dependency chain (ik/src/arm_ik_analytic.cc):
+# GCC's scheduling before register allocation, off by default on x86, orders
+# it for latency (about 7 % faster in BM_ArmIk/analytic; the same results).
+set_source_files_properties(src/arm_ik_analytic.cc PROPERTIES
+  COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fschedule-insns>")
