@@ -131,12 +131,12 @@ inline Lines NormalisedDeviations(const WristSamples& samples) {
       Wrap180(at_min - kFunctional + 0.5 * step_deg) - 0.5 * step_deg;
   const Double2 at0 = at0_deg * kInvAllowed;
   const Double2 slope = step_deg * kInvAllowed;
-  // 1 / slope and the meeting points in one division
-  const Double4 quotients =
-      Double4{1, 1, at0[1] - at0[0], -at0[1] - at0[0]} /
-      Double4{slope[0], slope[1], slope[0] - slope[1], slope[0] + slope[1]};
-  return {at0, slope, Double2{quotients[0], quotients[1]},
-          Double2{quotients[2], quotients[3]}};
+  // 1 / slope and the meeting points from one division, which needs the
+  // slopes only (they are known before at0)
+  const Double4 inv =
+      1 / Double4{slope[0], slope[1], slope[0] - slope[1], slope[0] + slope[1]};
+  return {at0, slope, Double2{inv[0], inv[1]},
+          Double2{at0[1] - at0[0], -at0[1] - at0[0]} * Double2{inv[2], inv[3]}};
 }
 
 // t clamped to [0, 1] lane-wise; NaN (0 / 0) becomes 0.
