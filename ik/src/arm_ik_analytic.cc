@@ -346,26 +346,24 @@ double ChooseSwivel(const WristOnCircle& wrist, double across_swivel_deg) {
 // cos and sin of ψ/2 (lane 0) and of ψ (lane 1) for a swivel ψ in
 // [kMinSwivelDeg, kMaxSwivelDeg] [deg], within a few ulp of std::cos /
 // std::sin: about the middle of the range, ψ/2 = centre + x with |x| < 19°
-// (and ψ = 2 centre + 2x), the Taylor series of cos and sin to the 16th and
-// 17th power (the next terms are below 1e-19), by Estrin's scheme in x².
+// (and ψ = 2 centre + 2x), the Taylor series of cos and sin to the 14th and
+// 15th power (the next terms are below 6e-17 and 2e-18: half an ulp), by
+// Estrin's scheme in x².
 void SwivelCosSin(double swivel_deg, Double2* cos_out, Double2* sin_out) {
   const double x = swivel_deg * (kDegToRad / 2) - kCentreHalfSwivelRad;
   const Double2 X = {x, 2 * x};
   const Double2 z = X * X;
   const Double2 z2 = z * z;
   const Double2 z4 = z2 * z2;
-  const Double2 z8 = z4 * z4;
-  // cos X = Σ (−z)^k / (2k)!, sin X = X Σ (−z)^k / (2k + 1)!, k = 0 … 8
+  // cos X = Σ (−z)^k / (2k)!, sin X = X Σ (−z)^k / (2k + 1)!, k = 0 … 7
   const Double2 cos_X =
       ((1 - z * (1.0 / 2)) + z2 * (1.0 / 24 - z * (1.0 / 720))) +
       z4 * ((1.0 / 40320 - z * (1.0 / 3628800)) +
-            z2 * (1.0 / 479001600 - z * (1.0 / 87178291200))) +
-      z8 * (1.0 / 20922789888000);
+            z2 * (1.0 / 479001600 - z * (1.0 / 87178291200)));
   const Double2 sin_X =
       X * (((1 - z * (1.0 / 6)) + z2 * (1.0 / 120 - z * (1.0 / 5040))) +
            z4 * ((1.0 / 362880 - z * (1.0 / 39916800)) +
-                 z2 * (1.0 / 6227020800 - z * (1.0 / 1307674368000))) +
-           z8 * (1.0 / 355687428096000));
+                 z2 * (1.0 / 6227020800 - z * (1.0 / 1307674368000))));
   *cos_out = kCosCentre * cos_X - kSinCentre * sin_X;
   *sin_out = kSinCentre * cos_X + kCosCentre * sin_X;
 }
