@@ -1,17 +1,20 @@
 #include "objik/exp/cli.h"
 
 #include <CLI/CLI.hpp>
-
 #include <exception>
 #include <vector>
 
 #include "commands.h"
+#include "objik/exp/experiment.h"
 
 namespace objik::exp {
 namespace {
 
-const std::vector<std::string> kModes = {"kinematic", "dynamic"};
-const std::vector<std::string> kMethods = {"analytic", "ccd", "fabrik", "dls"};
+// `names` and "all"
+std::vector<std::string> WithAll(std::vector<std::string> names) {
+  names.push_back("all");
+  return names;
+}
 const std::vector<std::string> kExperiments = {"reach", "jitter", "track",
                                                "catch", "demo",   "all"};
 
@@ -21,24 +24,26 @@ void AddView(CLI::App& app, ViewArgs* args) {
       ->default_str(args->scene);
   view->add_option("--character", args->character, "character root body");
   view->add_option("--mode", args->mode, "kinematic | dynamic")
-      ->check(CLI::IsMember(kModes));
+      ->check(CLI::IsMember(ModeNames()));
   view->add_flag("--headless", args->headless, "render offscreen, no window");
   view->add_option("--frames", args->frames,
-                   "frames to show (0: until the window closes; headless: the initial state)")
+                   "frames to show (0: until the window closes; headless: the "
+                   "initial state)")
       ->check(CLI::NonNegativeNumber);
   view->add_option("--width", args->width, "image width [px]")
       ->check(CLI::Range(16, 7680));
   view->add_option("--height", args->height, "image height [px]")
       ->check(CLI::Range(16, 4320));
-  view->add_option("--screenshot", args->screenshot, "write the last frame (PNG)");
+  view->add_option("--screenshot", args->screenshot,
+                   "write the last frame (PNG)");
   view->add_option("--record", args->record, "write all frames (MP4, ffmpeg)");
   view->add_option("--script", args->script, "timed interaction commands");
   view->add_option("--clip", args->clip, "animation clip to play ('' = none)");
 }
 
 void AddIdentify(CLI::App& app, IdentifyArgs* args) {
-  CLI::App* identify =
-      app.add_subcommand("identify", "Identify the skeletons of a scene (SPEC §3)");
+  CLI::App* identify = app.add_subcommand(
+      "identify", "Identify the skeletons of a scene (SPEC §3)");
   identify->add_option("scene", args->scene, "MJCF scene file")->required();
   identify->add_option("--character", args->character, "character root body");
   identify->add_flag("--json", args->json, "print JSON (CONTRACT.md)");
@@ -46,7 +51,8 @@ void AddIdentify(CLI::App& app, IdentifyArgs* args) {
 
 void AddRun(CLI::App& app, RunArgs* args) {
   CLI::App* run = app.add_subcommand("run", "Run an experiment");
-  run->add_option("experiment", args->experiment, "reach | jitter | track | catch | demo | all")
+  run->add_option("experiment", args->experiment,
+                  "reach | jitter | track | catch | demo | all")
       ->required()
       ->check(CLI::IsMember(kExperiments));
   run->add_option("--scene", args->scene, "MJCF scene file");
@@ -54,10 +60,13 @@ void AddRun(CLI::App& app, RunArgs* args) {
   run->add_option("--trials", args->trials, "number of trials")
       ->check(CLI::NonNegativeNumber);
   run->add_option("--out", args->out, "output folder");
-  run->add_option("--mode", args->mode, "kinematic | dynamic")
-      ->check(CLI::IsMember(kModes));
-  run->add_option("--method", args->method, "analytic | ccd | fabrik | dls")
-      ->check(CLI::IsMember(kMethods));
+  run->add_option("--mode", args->mode,
+                  "kinematic | dynamic | all (a sub-folder of --out each)")
+      ->check(CLI::IsMember(WithAll(ModeNames())));
+  run->add_option("--method", args->method,
+                  "analytic | ccd | fabrik | dls | all (a sub-folder of --out "
+                  "each)")
+      ->check(CLI::IsMember(WithAll(MethodNames())));
   run->add_option("--obs-noise-mm", args->obs_noise_mm,
                   "catch: observation noise per axis [mm]")
       ->check(CLI::NonNegativeNumber);

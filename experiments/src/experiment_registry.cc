@@ -36,6 +36,17 @@ const std::vector<std::string>& SuiteOrder() {
   return order;
 }
 
+const std::vector<std::string>& ModeNames() {
+  static const std::vector<std::string> names = {"kinematic", "dynamic"};
+  return names;
+}
+
+const std::vector<std::string>& MethodNames() {
+  static const std::vector<std::string> names = {"analytic", "ccd", "fabrik",
+                                                 "dls"};
+  return names;
+}
+
 void ExperimentRegistry::Add(std::unique_ptr<Experiment> experiment) {
   if (experiment == nullptr || experiment->Name().empty()) {
     throw std::invalid_argument(

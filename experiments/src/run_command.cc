@@ -118,6 +118,30 @@ int Select(const ExperimentRegistry& registry, const RunConfig& config,
   return kExitUsageError;
 }
 
+// The runs `config` asks for: itself, or with --method all / --mode all one
+// per method and mode, each in the sub-folder METHOD_MODE of --out (the
+// report of --out then tabulates them side by side).
+std::vector<RunConfig> Sweep(const RunConfig& config) {
+  const bool all_methods = config.method == "all";
+  const bool all_modes = config.mode == "all";
+  if (!all_methods && !all_modes) return {config};
+  const std::vector<std::string> methods =
+      all_methods ? MethodNames() : std::vector<std::string>{config.method};
+  const std::vector<std::string> modes =
+      all_modes ? ModeNames() : std::vector<std::string>{config.mode};
+  std::vector<RunConfig> sweep;
+  for (const std::string& method : methods) {
+    for (const std::string& mode : modes) {
+      RunConfig run = config;
+      run.method = method;
+      run.mode = mode;
+      run.out_dir = (fs::path(config.out_dir) / (method + "_" + mode)).string();
+      sweep.push_back(run);
+    }
+  }
+  return sweep;
+}
+
 }  // namespace
 
 Summary WriteRunOutputs(const RunConfig& config, const ResultSink& sink,
@@ -153,13 +177,16 @@ int RunExperiments(const ExperimentRegistry& registry, const RunConfig& config,
                    const std::string& source_dir, std::ostream& out,
                    std::ostream& err) {
   // the common set-up: the scene must host an experiment
-  config.LoadWorld();
+  std::vector<RunConfig> sweep = Sweep(config);
+  sweep.front().LoadWorld();
   std::vector<const Experiment*> selected;
   const int code = Select(registry, config, &selected, out, err);
   if (code != kExitOk || selected.empty()) return code;
   const std::string commit = SourceCommit(source_dir);
-  for (const Experiment* experiment : selected) {
-    RunOne(*experiment, config, commit, source_dir, out, err);
+  for (const RunConfig& run : sweep) {
+    for (const Experiment* experiment : selected) {
+      RunOne(*experiment, run, commit, source_dir, out, err);
+    }
   }
   const ReportOutcome report = WriteReport(config.out_dir);
   out << "objik run: report " << report.report.string() << " ("

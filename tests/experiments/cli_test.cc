@@ -1,6 +1,7 @@
 #include "objik/exp/cli.h"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -8,8 +9,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "cli_runner.h"
 
@@ -44,8 +43,11 @@ TEST(Cli, SubcommandHelpIsTheSubcommands) {
 TEST(Cli, UsageErrorsExitWithTwoAndOneLine) {
   for (const std::vector<std::string>& args :
        std::vector<std::vector<std::string>>{
-           {}, {"bogus"}, {"view", "--frames", "-3"},
-           {"run", "sprint"}, {"run", "reach", "--mode", "fast"}}) {
+           {},
+           {"bogus"},
+           {"view", "--frames", "-3"},
+           {"run", "sprint"},
+           {"run", "reach", "--mode", "fast"}}) {
     Result r = Objik(args);
     EXPECT_EQ(r.code, kExitUsageError) << r.err;
     EXPECT_TRUE(OneLine(r.err)) << r.err;
@@ -62,7 +64,8 @@ TEST(Cli, UnknownScenePathIsARuntimeErrorNamingIt) {
 }
 
 TEST(Cli, MalformedSceneIsARuntimeErrorWithTheParserMessage) {
-  const std::string path = WriteScene("broken.xml", "<mujoco><worldbody><body>");
+  const std::string path =
+      WriteScene("broken.xml", "<mujoco><worldbody><body>");
   Result r = Objik({"run", "all", "--scene", path});
   EXPECT_EQ(r.code, kExitRuntimeError);
   EXPECT_NE(r.err.find("scene '" + path + "'"), std::string::npos) << r.err;
@@ -93,6 +96,37 @@ TEST(Cli, RunAllRunsTheRegisteredSuiteAndNamesWhatIsMissing) {
   }
 }
 
+TEST(Cli, MethodAllRunsEachSolverInItsOwnFolderAndTabulatesThem) {
+  const fs::path out = fs::temp_directory_path() /
+                       ("objik_cli_test_methods_" + std::to_string(getpid()));
+  fs::remove_all(out);
+  Result r = Objik({"run", "reach", "--trials", "1", "--method", "all",
+                    "--mode", "kinematic", "--out", out.string()});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  std::ifstream report_file(out / "REPORT.md");
+  std::stringstream report;
+  report << report_file.rdbuf();
+  for (const char* method : {"analytic", "ccd", "fabrik", "dls"}) {
+    const std::string folder = std::string(method) + "_kinematic";
+    std::ifstream summary_file(out / folder / "reach.summary.json");
+    std::stringstream summary;
+    summary << summary_file.rdbuf();
+    EXPECT_NE(summary.str().find("\"method\": \"" + std::string(method) + "\""),
+              std::string::npos)
+        << folder << ": " << summary.str();
+    EXPECT_NE(report.str().find("`" + folder + "`"), std::string::npos)
+        << folder;
+  }
+  EXPECT_FALSE(fs::exists(out / "reach.summary.json"));
+  fs::remove_all(out);
+}
+
+TEST(Cli, AnUnknownMethodIsAUsageErrorNamingTheOption) {
+  Result r = Objik({"run", "reach", "--method", "newton"});
+  EXPECT_EQ(r.code, kExitUsageError);
+  EXPECT_NE(r.err.find("--method"), std::string::npos) << r.err;
+}
+
 TEST(Cli, ListShowsScenesAndClips) {
   Result r = Objik({"list"});
   EXPECT_EQ(r.code, kExitOk);
@@ -106,9 +140,9 @@ TEST(Cli, HeadlessScreenshotWorksWithoutDisplay) {
   const fs::path png = fs::temp_directory_path() / "objik_cli_test" / "x.png";
   fs::create_directories(png.parent_path());
   fs::remove(png);
-  Result r = Objik({"view", Source("scenes/table.xml"), "--headless", "--frames",
-                  "30", "--width", "320", "--height", "180", "--screenshot",
-                  png.string()});
+  Result r = Objik({"view", Source("scenes/table.xml"), "--headless",
+                    "--frames", "30", "--width", "320", "--height", "180",
+                    "--screenshot", png.string()});
   ASSERT_EQ(r.code, kExitOk) << r.err;
   ASSERT_TRUE(fs::exists(png));
   // a blank 320x180 PNG compresses to about 1 kB; the rendered scene does not

@@ -27,6 +27,10 @@ namespace objik::exp {
 // them.
 const std::vector<std::string>& SuiteOrder();
 
+// The values of `--mode` and `--method` (CONTRACT.md), without "all".
+const std::vector<std::string>& ModeNames();
+const std::vector<std::string>& MethodNames();
+
 // The options of one run (`objik run` flags), resolved.
 struct RunConfig {
   std::string experiment;                  // name, or "all" for the runner
