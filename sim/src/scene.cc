@@ -1,6 +1,7 @@
 #include "objik/sim/scene.h"
 
 #include <array>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <memory>
@@ -96,14 +97,19 @@ void Scene::Forward() {
 
 void Scene::RefreshPoses() {
   if (!poses_dirty_) return;
+  const auto start = std::chrono::steady_clock::now();
   mj_kinematics(model_.get(), data_.get());
   poses_dirty_ = false;
+  refresh_us_ += std::chrono::duration<double, std::micro>(
+                     std::chrono::steady_clock::now() - start)
+                     .count();
 }
 
 int Scene::IdOrThrow(mjtObj type, const char* kind,
                      const std::string& name) const {
   int id = mj_name2id(model_.get(), type, name.c_str());
-  if (id < 0) throw SceneError(Prefix(path_) + "no " + kind + " '" + name + "'");
+  if (id < 0)
+    throw SceneError(Prefix(path_) + "no " + kind + " '" + name + "'");
   return id;
 }
 

@@ -58,11 +58,15 @@ void Stepper::Step() {
   Physics(dt);
   timing_.physics_us = MicrosSince(physics);
   const Clock::time_point ik = Clock::now();
+  // MuJoCo's forward kinematics run for the IK's reads (kinematic mode:
+  // after the IK frame's first qpos write) is MuJoCo's time, not the IK's
+  const double refresh_before = scene_->refresh_us();
   UpdateIk(dt);
-  timing_.ik_us = MicrosSince(ik);
+  const double refresh_in_ik = scene_->refresh_us() - refresh_before;
+  timing_.ik_us = MicrosSince(ik) - refresh_in_ik;
   const Clock::time_point kinematics = Clock::now();
   scene_->RefreshPoses();  // the final pose, as readers of mjData expect
-  timing_.kinematics_us = MicrosSince(kinematics);
+  timing_.kinematics_us = MicrosSince(kinematics) + refresh_in_ik;
   timing_.total_us = MicrosSince(start);
 }
 

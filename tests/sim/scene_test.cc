@@ -54,6 +54,18 @@ TEST_F(MujocoTest, MissingFileIsASceneError) {
   EXPECT_THROW(Scene::FromFile("/no/such/scene.xml"), SceneError);
 }
 
+TEST_F(MujocoTest, RefreshPosesRunsOnlyWhenStaleAndCountsItsTime) {
+  Scene& scene = Load(kTwoBodies, {{"b.xml", kIncluded}});
+  const double start = scene.refresh_us();
+  scene.RefreshPoses();  // fresh after loading: nothing to do
+  EXPECT_EQ(scene.refresh_us(), start);
+  scene.data()->qpos[0] = 2;  // the free body moves
+  scene.InvalidatePoses();
+  scene.RefreshPoses();
+  EXPECT_GT(scene.refresh_us(), start);
+  EXPECT_DOUBLE_EQ(scene.data()->xpos[3 * scene.BodyId("a")], 2);
+}
+
 TEST_F(MujocoTest, CustomNumericsAreReadWithAFallback) {
   Scene& scene = Load(R"(
 <mujoco><custom><numeric name="objik_hand_thickness" data="0.03"/></custom>

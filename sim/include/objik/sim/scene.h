@@ -48,6 +48,9 @@ class Scene {
   // so, RefreshPoses() runs mj_kinematics only when needed.
   void InvalidatePoses() { poses_dirty_ = true; }
   void RefreshPoses();
+  // Time spent in RefreshPoses's mj_kinematics since the scene was made
+  // [µs] (so a caller can tell MuJoCo's part of its own time).
+  double refresh_us() const { return refresh_us_; }
 
   // Id of a named element; throws SceneError "scene '<file>': no body
   // 'name'" when it does not exist.
@@ -83,6 +86,7 @@ class Scene {
   std::unique_ptr<mjModel, ModelDeleter> model_;
   std::unique_ptr<mjData, DataDeleter> data_;
   std::string path_;
+  double refresh_us_ = 0;
   bool poses_dirty_ = false;
 };
 

@@ -41,8 +41,10 @@ struct StepTiming {
   double animation_us = 0;
   double physics_us = 0;
   double ik_us = 0;          // the IK update and writing its bones to qpos
-  double kinematics_us = 0;  // forward kinematics of the step's final pose
-                             // (mj_kinematics, for whoever reads the poses)
+                             // (without the mj_kinematics it asked for)
+  double kinematics_us = 0;  // forward kinematics (mj_kinematics): of the
+                             // step's final pose, for whoever reads the
+                             // poses, and any the IK's reads asked for
   double total_us = 0;
 };
 
