@@ -12,7 +12,10 @@ namespace {
 
 constexpr int kMaxIterations = 100;
 constexpr double kDamping = 1e-9;
-constexpr double kTolerance = 1e-13;
+// Converged when the error or the step is below this [rad]: a 1 m arm
+// then moves by 1e-10 m (a tighter bound only costs iterations where a
+// hinge chain cannot reach the rotation exactly and converges linearly).
+constexpr double kTolerance = 1e-10;
 
 double Clamp(double value, const Hinge& hinge) {
   return std::clamp(value, hinge.lower, hinge.upper);
