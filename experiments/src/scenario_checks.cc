@@ -78,7 +78,7 @@ ik::GraspResult GraspNow(const ScenarioRunner& r, int character,
   return job.Run();
 }
 
-int SelfContacts(const ScenarioRunner& r, int character) {
+int SelfContacts(const ScenarioRunner& r, int character, std::string* first) {
   const mjModel* m = r.model();
   const mjData* d = r.data();
   const sim::MujocoCharacter& c = *r.world().characters()[character];
@@ -90,7 +90,14 @@ int SelfContacts(const ScenarioRunner& r, int character) {
     if (b1 == ik::kNoBone || b2 == ik::kNoBone) continue;
     const int a1 = ArmOfBone(skeleton, b1);
     const int a2 = ArmOfBone(skeleton, b2);
-    if ((a1 >= 0 || a2 >= 0) && a1 != a2) ++count;
+    if ((a1 < 0 && a2 < 0) || a1 == a2) continue;
+    if (first && count == 0) {
+      const int body1 = m->geom_bodyid[d->contact[i].geom1];
+      const int body2 = m->geom_bodyid[d->contact[i].geom2];
+      *first = std::string(mj_id2name(m, mjOBJ_BODY, body1)) + "-" +
+               mj_id2name(m, mjOBJ_BODY, body2);
+    }
+    ++count;
   }
   return count;
 }
@@ -121,8 +128,12 @@ GripProbe::GripProbe(std::string interaction, std::string object, ik::Arm arm,
       character_(character) {}
 
 void GripProbe::Sample(const ScenarioRunner& r) {
-  self_contacts_max_ =
-      std::max(self_contacts_max_, SelfContacts(r, character_));
+  std::string pair;
+  const int contacts = SelfContacts(r, character_, &pair);
+  if (contacts > 0 && first_contact_.empty()) {
+    first_contact_ = pair + " at " + std::to_string(r.time()) + " s";
+  }
+  self_contacts_max_ = std::max(self_contacts_max_, contacts);
   if (ended_) return;
   const int id = r.InteractionId(interaction_);
   if (id_ >= 0 && id != id_) {
@@ -164,6 +175,14 @@ void GripProbe::Report(ScenarioResult* result, const std::string& prefix,
   result->Require(drift_mm_max_ <= drift_tol_mm,
                   who + " drifted " + std::to_string(drift_mm_max_) +
                       " mm off the glued contact");
+}
+
+void RequireNoSelfContact(const GripProbe& probe, ScenarioResult* result) {
+  result->Set("self_contacts_max", probe.self_contacts_max());
+  result->Require(probe.self_contacts_max() == 0,
+                  "arm touched the body (" +
+                      std::to_string(probe.self_contacts_max()) +
+                      " contacts; first " + probe.first_self_contact() + ")");
 }
 
 }  // namespace objik::exp

@@ -29,7 +29,10 @@ ik::GraspResult GraspNow(const ScenarioRunner& r, int character,
 
 // Contacts between an arm (upper arm to fingertips) of the character and
 // any other of its bodies outside that arm (trunk, legs, head, other arm).
-int SelfContacts(const ScenarioRunner& r, int character);
+// `first` (optional) gets the body names of the first such contact
+// ("r_hand-thorax").
+int SelfContacts(const ScenarioRunner& r, int character,
+                 std::string* first = nullptr);
 
 // Angle between the object's current z axis and `z0_W` [deg].
 double TiltDeg(const sim::MujocoObject& object, const ik::Vec3& z0_W);
@@ -60,6 +63,8 @@ class GripProbe {
   double palm_err_mm() const { return palm_err_mm_; }
   double drift_mm_max() const { return drift_mm_max_; }
   int self_contacts_max() const { return self_contacts_max_; }
+  // The bodies of the first self-contact and when ("" if none).
+  const std::string& first_self_contact() const { return first_contact_; }
 
  private:
   std::string interaction_, object_;
@@ -72,8 +77,13 @@ class GripProbe {
   double palm_err_mm_ = -1;
   double drift_mm_max_ = 0;
   int self_contacts_max_ = 0;
+  std::string first_contact_;
   ik::Vec3 p_OH_{0.0};  // the palm in the object frame at the grab
 };
+
+// Sets self_contacts_max from the probe and requires it to be 0 (the
+// note names the first contact's bodies).
+void RequireNoSelfContact(const GripProbe& probe, ScenarioResult* result);
 
 // The throw scenario's check (scenario_throw.cc).
 void CheckThrow(ScenarioRunner* r, ScenarioResult* result);

@@ -21,14 +21,6 @@ constexpr double kMinTurnDeg = 30;   // lever_pull: the lever turned
 
 std::string Mm(double m) { return std::to_string(1e3 * m) + " mm"; }
 
-// Self-contact of the character during the scenario.
-void RequireNoSelfContact(const GripProbe& probe, ScenarioResult* result) {
-  result->Set("self_contacts_max", probe.self_contacts_max());
-  result->Require(probe.self_contacts_max() == 0,
-                  "arm touched the body (" +
-                      std::to_string(probe.self_contacts_max()) + " contacts)");
-}
-
 // Runs to the end sampling the probe.
 void RunSampling(ScenarioRunner* r, GripProbe* probe) {
   r->RunUntil(r->script().end_s, [&] { probe->Sample(*r); });

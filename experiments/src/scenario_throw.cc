@@ -69,6 +69,7 @@ void CheckThrow(ScenarioRunner* r, ScenarioResult* result) {
     }
   });
   grip.Report(result, "", kPalmTolMm, 1e9);  // the throw moves the hand
+  RequireNoSelfContact(grip, result);
   result->Set("release_speed_mps", f.released ? glm::length(f.v_release) : NAN);
   result->Require(f.released, "the ball was never released from a carry");
   if (!f.released) return;

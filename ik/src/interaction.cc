@@ -57,6 +57,21 @@ double RotationAngleBetween(const Vec3& a, const Vec3& b) {
   return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
 }
 
+// The pull-in via point stays at least this share of the arm's length
+// (upper + forearm) in front of the shoulder: a wrist drawn in right in
+// front of the shoulder folds the elbow back behind the trunk, and the
+// forearm rising from the hanging pose then sweeps across the hip
+// (self-contact in the demo scenarios; SPEC §7 "pulled toward the body").
+constexpr double kMinViaAheadFraction = 0.2;
+
+// The via point moved forward until it keeps that distance ahead.
+Vec3 KeepViaAhead(const Vec3& via, const Vec3& p_WS, const Vec3& forward,
+                  double arm_len) {
+  const double ahead = glm::dot(via - p_WS, forward);
+  const double min_ahead = kMinViaAheadFraction * arm_len;
+  return ahead >= min_ahead ? via : via + (min_ahead - ahead) * forward;
+}
+
 // Iterations of SolveForPalm's fixed point on the wrist target.
 constexpr int kPalmTargetIterations = 4;
 
@@ -228,8 +243,10 @@ ReachKeys GrabKeys(const Context& ctx, const Interaction& in, const Sensed& st,
   // approach is planned for the palm with the hand still roughly aligned,
   // so the wrist bend of the last phase does not swing the palm about
   const Vec3 palm_fin = PalmPoint(rig, fin.p_WW, fin.pose.R_WH);
-  const Vec3 via = PullInPoint(s.p_start_wrist, g.p_WT, st.p_WS,
-                               a.upper_len + a.fore_len, st.axes.up);
+  const double arm_len = a.upper_len + a.fore_len;
+  const Vec3 via = KeepViaAhead(
+      PullInPoint(s.p_start_wrist, g.p_WT, st.p_WS, arm_len, st.axes.up),
+      st.p_WS, st.axes.forward, arm_len);
   const Vec3 pre = ApproachPoint(s.p_start_palm, palm_fin, g.hand_long_W);
   ArmIkResult ik_via =
       SolveArm(ctx, in, st, s, via, g.hand_long_W, g.hand_back_W);
