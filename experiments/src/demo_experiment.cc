@@ -27,10 +27,15 @@ class DemoExperiment final : public Experiment {
           scenarios[i], OBJIK_SOURCE_DIR,
           [sink](sim::Stepper* s) { sink->AddTiming(s->timing()); });
       passed += result.pass ? 1 : 0;
-      // the two-hand scenario reports its right hand in the common columns
+      // the two-hand scenario reports its right hand in the common columns,
+      // the button its fingertip (tip_err_mm) as the contact error
       auto get = [&result](const std::string& key) {
-        const double value = result.Get(key);
-        return value == value ? value : result.Get("right_" + key);
+        for (const std::string& name :
+             {key, "right_" + key, key == "palm_err_mm" ? "tip_err_mm" : key}) {
+          const double value = result.Get(name);
+          if (value == value) return value;
+        }
+        return result.Get(key);
       };
       table->AddRow({result.name, result.pass ? 1 : 0, result.sim_s,
                      get("grabbed"), get("palm_err_mm"), get("drift_mm_max"),

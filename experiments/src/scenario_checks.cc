@@ -109,19 +109,24 @@ double TiltDeg(const sim::MujocoObject& object, const ik::Vec3& z0_W) {
   return glm::degrees(std::acos(cosine));
 }
 
+ik::Vec3 SitePosition(const ScenarioRunner& r, const std::string& site) {
+  const int id = mj_name2id(r.model(), mjOBJ_SITE, site.c_str());
+  if (id < 0) return ik::Vec3(kNaN);
+  const mjtNum* p = r.data()->site_xpos + 3 * id;
+  return ik::Vec3(p[0], p[1], p[2]);
+}
+
 double SiteDistance(const ScenarioRunner& r, const std::string& site,
                     const ik::Vec3& p_W) {
-  const mjModel* m = r.model();
-  const int id = mj_name2id(m, mjOBJ_SITE, site.c_str());
-  if (id < 0) return kNaN;
-  const mjtNum* p = r.data()->site_xpos + 3 * id;
-  return glm::length(ik::Vec3(p[0], p[1], p[2]) - p_W);
+  return glm::length(SitePosition(r, site) - p_W);
 }
 
 GripProbe::GripProbe(std::string interaction, std::string object, ik::Arm arm,
-                     int primitive, int direction, int character)
+                     int primitive, int direction, int character,
+                     std::string tip_site)
     : interaction_(std::move(interaction)),
       object_(std::move(object)),
+      tip_site_(std::move(tip_site)),
       arm_(arm),
       primitive_(primitive),
       direction_(direction),
@@ -143,7 +148,8 @@ void GripProbe::Sample(const ScenarioRunner& r) {
   if (id < 0) return;
   id_ = id;
   const sim::MujocoObject* object = r.FindObject(object_);
-  const ik::Vec3 palm = PalmOf(r, character_, arm_);
+  const ik::Vec3 palm = tip_site_.empty() ? PalmOf(r, character_, arm_)
+                                          : SitePosition(r, tip_site_);
   const ik::Vec3 p_WO = object->Position();
   const ik::Quat R_WO = object->Rotation();
   if (!grabbed_) {
@@ -152,7 +158,8 @@ void GripProbe::Sample(const ScenarioRunner& r) {
     grab_s_ = r.time();
     const ik::GraspResult grasp =
         GraspNow(r, character_, *object, arm_, primitive_, direction_);
-    palm_err_mm_ = 1e3 * glm::length(palm - grasp.p_WC);
+    const ik::Vec3& contact = tip_site_.empty() ? grasp.p_WC : grasp.p_WI;
+    palm_err_mm_ = 1e3 * glm::length(palm - contact);
     p_OH_ = glm::conjugate(R_WO) * (palm - p_WO);
     return;
   }
@@ -164,13 +171,14 @@ void GripProbe::Report(ScenarioResult* result, const std::string& prefix,
                        double palm_tol_mm, double drift_tol_mm) const {
   result->Set(prefix + "grabbed", grabbed_ ? 1 : 0);
   result->Set(prefix + "grab_s", grabbed_ ? grab_s_ : kNaN);
-  result->Set(prefix + "palm_err_mm", grabbed_ ? palm_err_mm_ : kNaN);
+  const std::string point = tip_site_.empty() ? "palm" : "tip";
+  result->Set(prefix + point + "_err_mm", grabbed_ ? palm_err_mm_ : kNaN);
   result->Set(prefix + "drift_mm_max", grabbed_ ? drift_mm_max_ : kNaN);
   const std::string who = ArmPrefix(arm_) + "hand";
   result->Require(grabbed_, who + " never closed on " + object_);
   if (!grabbed_) return;
   result->Require(palm_err_mm_ <= palm_tol_mm,
-                  who + " palm " + std::to_string(palm_err_mm_) +
+                  who + " " + point + " " + std::to_string(palm_err_mm_) +
                       " mm from the contact point");
   result->Require(drift_mm_max_ <= drift_tol_mm,
                   who + " drifted " + std::to_string(drift_mm_max_) +

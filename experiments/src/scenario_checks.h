@@ -37,6 +37,9 @@ int SelfContacts(const ScenarioRunner& r, int character,
 // Angle between the object's current z axis and `z0_W` [deg].
 double TiltDeg(const sim::MujocoObject& object, const ik::Vec3& z0_W);
 
+// Position of a site, world [m]; NaN when the site does not exist.
+ik::Vec3 SitePosition(const ScenarioRunner& r, const std::string& site);
+
 // Distance from a site to a point [m]; NaN when the site does not exist.
 double SiteDistance(const ScenarioRunner& r, const std::string& site,
                     const ik::Vec3& p_W);
@@ -45,13 +48,18 @@ double SiteDistance(const ScenarioRunner& r, const std::string& site,
 // palm with a fresh SPEC §4 contact point and remembers the palm in the
 // object frame; afterwards, while the interaction runs, measures how far
 // the palm drifts from that glued point. Also the worst self-contact.
+// With a `tip_site` (button primitives, SPEC §4 rule 5: the index
+// fingertip is what touches) that site stands for the palm and the
+// grasp's fingertip point p_WI for the contact point.
 class GripProbe {
  public:
   GripProbe(std::string interaction, std::string object, ik::Arm arm,
-            int primitive = 0, int direction = 0, int character = 0);
+            int primitive = 0, int direction = 0, int character = 0,
+            std::string tip_site = "");
   // Call after every step.
   void Sample(const ScenarioRunner& r);
-  // Writes PREFIXgrabbed, PREFIXgrab_s, PREFIXpalm_err_mm,
+  // Writes PREFIXgrabbed, PREFIXgrab_s, PREFIXpalm_err_mm (with a tip
+  // site: PREFIXtip_err_mm),
   // PREFIXdrift_mm_max (and self_contacts once per scenario via
   // ReportSelfContacts) and requires grabbed, palm error <= palm_tol_mm and
   // drift <= drift_tol_mm.
@@ -67,7 +75,7 @@ class GripProbe {
   const std::string& first_self_contact() const { return first_contact_; }
 
  private:
-  std::string interaction_, object_;
+  std::string interaction_, object_, tip_site_;
   ik::Arm arm_;
   int primitive_, direction_, character_;
   bool grabbed_ = false;

@@ -41,7 +41,8 @@ void CheckBookPickup(ScenarioRunner* r, ScenarioResult* result) {
 
 // button_press: the index fingertip on the button within 3 mm while held.
 void CheckButtonPress(ScenarioRunner* r, ScenarioResult* result) {
-  GripProbe grip("panel", "panel", ik::Arm::kRight);
+  // the index fingertip is the button's contact (SPEC §4 rule 5)
+  GripProbe grip("panel", "panel", ik::Arm::kRight, 0, 0, 0, "r_index_tip");
   const sim::MujocoObject* panel = r->FindObject("panel");
   const ik::Primitive& button = panel->Primitives()[0];
   double tip_max = 0;
@@ -54,7 +55,7 @@ void CheckButtonPress(ScenarioRunner* r, ScenarioResult* result) {
     tip_max = std::max(tip_max, SiteDistance(*r, "r_index_tip", p_WB));
     ++held_steps;
   });
-  grip.Report(result, "", kPalmTolMm, kDriftTolMm);
+  grip.Report(result, "", kButtonTolMm, kDriftTolMm);
   result->Set("fingertip_err_mm_max", held_steps ? 1e3 * tip_max : NAN);
   result->Require(held_steps > 0 && 1e3 * tip_max <= kButtonTolMm,
                   "index fingertip " + Mm(tip_max) + " from the button");

@@ -62,7 +62,7 @@ double RotationAngleBetween(const Vec3& a, const Vec3& b) {
 // front of the shoulder folds the elbow back behind the trunk, and the
 // forearm rising from the hanging pose then sweeps across the hip
 // (self-contact in the demo scenarios; SPEC §7 "pulled toward the body").
-constexpr double kMinViaAheadFraction = 0.2;
+constexpr double kMinViaAheadFraction = 0.1;
 
 // The via point moved forward until it keeps that distance ahead.
 Vec3 KeepViaAhead(const Vec3& via, const Vec3& p_WS, const Vec3& forward,
@@ -274,8 +274,9 @@ bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
                      " failed (primitive at the shoulder or bad input)";
     return false;
   }
-  GlueGrasp(st, s);
   PlanFingers(s);
+  if (s->grasp.pose == GripPoseType::kButton) AimFingertip(ctx, *in, st, s);
+  GlueGrasp(st, s);
   const GraspResult& g = s->grasp;
   const ArmIkResult fin =
       SolveArm(ctx, *in, st, *s, g.p_WT, g.hand_long_W, g.hand_back_W);

@@ -111,6 +111,15 @@ bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s);
 ArmIkResult SolveArm(const Context& ctx, const Interaction& in,
                      const Sensed& st, const ArmSolver& s, const Vec3& p_WT,
                      const Vec3& long_W, const Vec3& back_W);
+// The hand rotation the wrist's hinges can take for an arm solution: the
+// best fit within their limits (SplitWrist), the solution's own when the
+// split is exact or the hinges are unknown (interaction_press.cc).
+Quat ReachableHand(const ArmOutputRig& rig, const ArmIkResult& ik);
+// Button grasps: moves s->grasp's wrist target (and contact) so that the
+// index fingertip of the hand the wrist can actually take lands on the
+// button point p_WI (the thesis's wrist rule assumes the full rotation).
+void AimFingertip(const Context& ctx, const Interaction& in, const Sensed& st,
+                  ArmSolver* s);
 // Fills the grip's open / closed finger slots from s->grasp.
 void PlanFingers(ArmSolver* s);
 // Stores the grasp's contact frame in the object frame.
