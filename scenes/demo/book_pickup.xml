@@ -5,7 +5,10 @@
   Script: book_pickup.script. Character: the fixed humanoid at the origin,
   facing +x (humanoid_common.xml / humanoid_body.xml, 85 hinges, 85 motors).
   The book lies on a narrow stand (top 1.00 m, 0.08 x 0.20 m) 0.36 m ahead,
-  0.28 m to the right, its long edge across (along y), overhanging the stand
+  0.34 m to the right (14 cm outside the shoulder: there the SPEC §4 grip is
+  within the wrist's range; 0.28 m to the right it asks for more extension
+  and radial deviation than the wrist has and the palm ends 8 mm off its
+  contact), its long edge across (along y), overhanging the stand
   by 4.5 cm in front and behind so the fingers can close around the near
   long edge; the hand comes from the front, palm on the near face.
   DOF: 85 + 6 (book); actuators: 85.
@@ -37,13 +40,13 @@
     </body>
 
     <!-- a narrow stand (static) -->
-    <body name="stand" pos="0.36 -0.28 0">
+    <body name="stand" pos="0.36 -0.34 0">
       <geom name="stand_foot" type="box" pos="0 0 0.01" size="0.15 0.15 0.01" material="wood"/>
       <geom name="stand_post" type="box" pos="0 0 0.50" size="0.03 0.03 0.49" material="wood"/>
       <geom name="stand_top" type="box" pos="0 0 0.99" size="0.04 0.10 0.01" material="wood" friction="0.6 0.005 0.0001"/>
     </body>
 
-    <body name="book" pos="0.36 -0.28 1.015" euler="0 0 90">
+    <body name="book" pos="0.36 -0.34 1.015" euler="0 0 90">
       <include file="../objects/book.xml"/>
     </body>
   </worldbody>

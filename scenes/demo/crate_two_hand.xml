@@ -7,8 +7,12 @@
   Script: crate_two_hand.script.
   Character: the fixed humanoid at the origin, facing +x (humanoid_common.xml
   / humanoid_body.xml, 85 hinges, 85 motors).
-  Table top 0.90 m, near edge x = 0.25; the crate (objects/crate.xml,
-  0.32 x 0.45 x 0.30 m) centred at (0.42, 0) on it.
+  Table (a counter) top 0.95 m, near edge x = 0.25; the crate
+  (objects/crate.xml, 0.32 x 0.45 x 0.30 m) centred at (0.42, 0) on it,
+  its side faces' centres 1.10 m high: there the flat hands' SPEC §4 grip
+  (fingers forward, thumbs up) is within the wrists' range (on a 0.90 m
+  table it asks for more radial deviation than the wrist's 20 deg, and
+  the palms end 12 mm off their contacts).
   DOF: 85 + 6 (crate); actuators: 85.
 -->
 <mujoco model="objik_demo_crate_two_hand">
@@ -17,7 +21,7 @@
   <include file="../humanoid_common.xml"/>
 
   <custom>
-    <numeric name="objik_table_height" data="0.90"/>
+    <numeric name="objik_table_height" data="0.95"/>
   </custom>
 
   <statistic center="0.3 -0.1 1.0" extent="1.4"/>
@@ -37,16 +41,16 @@
       <include file="../humanoid_body.xml"/>
     </body>
 
-    <!-- the table (static): top 0.90 m, near edge x = 0.25 -->
+    <!-- the table (static): top 0.95 m (a counter), near edge x = 0.25 -->
     <body name="table" pos="0.55 0 0">
-      <geom name="table_top" type="box" pos="0 0 0.88" size="0.30 0.60 0.02" material="wood" friction="0.5 0.005 0.0001"/>
-      <geom name="table_leg_fr" type="box" pos="-0.26 -0.56 0.43" size="0.025 0.025 0.43" material="wood"/>
-      <geom name="table_leg_fl" type="box" pos="-0.26 0.56 0.43" size="0.025 0.025 0.43" material="wood"/>
-      <geom name="table_leg_br" type="box" pos="0.26 -0.56 0.43" size="0.025 0.025 0.43" material="wood"/>
-      <geom name="table_leg_bl" type="box" pos="0.26 0.56 0.43" size="0.025 0.025 0.43" material="wood"/>
+      <geom name="table_top" type="box" pos="0 0 0.93" size="0.30 0.60 0.02" material="wood" friction="0.5 0.005 0.0001"/>
+      <geom name="table_leg_fr" type="box" pos="-0.26 -0.56 0.455" size="0.025 0.025 0.455" material="wood"/>
+      <geom name="table_leg_fl" type="box" pos="-0.26 0.56 0.455" size="0.025 0.025 0.455" material="wood"/>
+      <geom name="table_leg_br" type="box" pos="0.26 -0.56 0.455" size="0.025 0.025 0.455" material="wood"/>
+      <geom name="table_leg_bl" type="box" pos="0.26 0.56 0.455" size="0.025 0.025 0.455" material="wood"/>
     </body>
 
-    <body name="crate" pos="0.42 0 1.05">
+    <body name="crate" pos="0.42 0 1.10">
       <include file="../objects/crate.xml"/>
     </body>
   </worldbody>
