@@ -4,6 +4,7 @@
 #define OBJIK_EXP_SRC_SCENARIO_CHECKS_H_
 
 #include <string>
+#include <utility>
 
 #include "objik/exp/scenario.h"
 #include "objik/ik/grasp.h"
@@ -93,8 +94,28 @@ class GripProbe {
 // note names the first contact's bodies).
 void RequireNoSelfContact(const GripProbe& probe, ScenarioResult* result);
 
+// True while the interaction called `name` runs and HOLDs its object.
+bool StillHolding(const ScenarioRunner& r, const std::string& name);
+
+// Counts the frames in which a grabbed interaction's hand did not reach
+// its glued contact (so its fingers are open, SPEC §2 out of reach).
+class FingersOpenWhileHeld {
+ public:
+  explicit FingersOpenWhileHeld(std::string name) : name_(std::move(name)) {}
+  // Call after every step.
+  void Sample(const ScenarioRunner& r);
+  // Writes fingers_open_frames and requires it to be 0.
+  void Report(ScenarioResult* result) const;
+
+ private:
+  std::string name_;
+  int frames_ = 0;
+};
+
 // The throw scenario's check (scenario_throw.cc).
 void CheckThrow(ScenarioRunner* r, ScenarioResult* result);
+// The HOLD scenarios' checks (scenario_hold.cc).
+void CheckKeycardSwipe(ScenarioRunner* r, ScenarioResult* result);
 
 // Standard tolerances of the checks.
 inline constexpr double kPalmTolMm = 10;  // palm vs contact at the grab

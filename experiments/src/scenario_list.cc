@@ -127,13 +127,10 @@ void CheckLeverPull(ScenarioRunner* r, ScenarioResult* result) {
         std::max(turned_deg, std::fabs(glm::degrees(r->data()->qpos[qpos])));
   });
   grip.Report(result, "", kPalmTolMm, kDriftTolMm);
-  const int id = r->InteractionId("lever");
   result->Set("turned_deg_max", turned_deg);
   result->Require(turned_deg >= kMinTurnDeg,
                   "lever turned only " + std::to_string(turned_deg) + " deg");
-  result->Require(r->framework().Info(id).alive &&
-                      r->framework().Info(id).action == ik::Action::kHold,
-                  "the hand let go of the lever");
+  result->Require(StillHolding(*r, "lever"), "the hand let go of the lever");
   RequireNoSelfContact(grip, result);
 }
 
@@ -163,6 +160,10 @@ const std::vector<Scenario>& DemoScenarios() {
        "scenes/demo/lever_pull.script",
        "HOLD a lever's knob (sphere with normal) while it turns",
        CheckLeverPull},
+      {"keycard_swipe", "scenes/demo/keycard_swipe.xml",
+       "scenes/demo/keycard_swipe.script",
+       "HOLD a key card by its edge while it is swiped through a reader",
+       CheckKeycardSwipe},
   };
   return scenarios;
 }
