@@ -116,6 +116,7 @@ class FingersOpenWhileHeld {
 void CheckThrow(ScenarioRunner* r, ScenarioResult* result);
 // The HOLD scenarios' checks (scenario_hold.cc).
 void CheckKeycardSwipe(ScenarioRunner* r, ScenarioResult* result);
+void CheckSwordDraw(ScenarioRunner* r, ScenarioResult* result);
 
 // Standard tolerances of the checks.
 inline constexpr double kPalmTolMm = 10;  // palm vs contact at the grab

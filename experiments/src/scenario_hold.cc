@@ -1,5 +1,6 @@
 // The demo scenarios that HOLD an object while it moves (scenario_checks.h):
-// a key card swiped through a reader.
+// a key card swiped through a reader, a sword drawn from its rack.
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <string>
@@ -11,6 +12,11 @@ namespace {
 
 // keycard_swipe: the card travels at least this far through the slot [m].
 constexpr double kMinSwipe_m = 0.1;
+// sword_draw: the thumb points toward the blade within this [deg] (the
+// cylinder grip tilts the hand 15° off the axis, SPEC §4 rule 1).
+constexpr double kMaxThumbBladeDeg = 30;
+// sword_draw: the sword rises at least this far out of its rack [m].
+constexpr double kMinDraw_m = 0.15;
 
 }  // namespace
 
@@ -50,6 +56,37 @@ void CheckKeycardSwipe(ScenarioRunner* r, ScenarioResult* result) {
   result->Require(swiped >= kMinSwipe_m,
                   "card swiped only " + std::to_string(swiped) + " m");
   result->Require(StillHolding(*r, "card"), "the hand let go of the card");
+  RequireNoSelfContact(grip, result);
+}
+
+void CheckSwordDraw(ScenarioRunner* r, ScenarioResult* result) {
+  GripProbe grip("sword", "sword", ik::Arm::kRight, 0, 1);
+  FingersOpenWhileHeld open("sword");
+  const sim::MujocoObject* sword = r->FindObject("sword");
+  const double z0 = sword->Position().z;
+  double thumb_deg_max = 0;
+  r->RunUntil(r->script().end_s, [&] {
+    grip.Sample(*r);
+    open.Sample(*r);
+    const int id = r->InteractionId("sword");
+    if (id < 0 || !r->framework().HasGrabbed(id)) return;
+    // the thumb against the direction from the hilt to the blade
+    const ik::Vec3 blade = sword->Rotation() * ik::Vec3(0, 0, 1);
+    const ik::Vec3 thumb = HandAxesOf(*r, 0, ik::Arm::kRight).thumb_W;
+    const double cosine = std::clamp(glm::dot(blade, thumb), -1.0, 1.0);
+    thumb_deg_max = std::max(thumb_deg_max, glm::degrees(std::acos(cosine)));
+  });
+  grip.Report(result, "", kPalmTolMm, kDriftTolMm);
+  open.Report(result);
+  result->Set("thumb_blade_deg_max", thumb_deg_max);
+  result->Require(grip.grabbed() && thumb_deg_max <= kMaxThumbBladeDeg,
+                  "thumb " + std::to_string(thumb_deg_max) +
+                      " deg off the blade direction");
+  const double drawn = sword->Position().z - z0;
+  result->Set("drawn_m", drawn);
+  result->Require(drawn >= kMinDraw_m,
+                  "sword drawn only " + std::to_string(drawn) + " m");
+  result->Require(StillHolding(*r, "sword"), "the hand let go of the sword");
   RequireNoSelfContact(grip, result);
 }
 

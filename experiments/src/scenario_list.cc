@@ -164,6 +164,10 @@ const std::vector<Scenario>& DemoScenarios() {
        "scenes/demo/keycard_swipe.script",
        "HOLD a key card by its edge while it is swiped through a reader",
        CheckKeycardSwipe},
+      {"sword_draw", "scenes/demo/sword_draw.xml",
+       "scenes/demo/sword_draw.script",
+       "grab a sword's hilt thumb toward the blade (direction), draw it",
+       CheckSwordDraw},
   };
   return scenarios;
 }
