@@ -104,8 +104,8 @@ class FingersOpenWhileHeld {
   explicit FingersOpenWhileHeld(std::string name) : name_(std::move(name)) {}
   // Call after every step.
   void Sample(const ScenarioRunner& r);
-  // Writes fingers_open_frames and requires it to be 0.
-  void Report(ScenarioResult* result) const;
+  // Writes PREFIXfingers_open_frames and requires it to be 0.
+  void Report(ScenarioResult* result, const std::string& prefix = "") const;
 
  private:
   std::string name_;
@@ -117,6 +117,7 @@ void CheckThrow(ScenarioRunner* r, ScenarioResult* result);
 // The HOLD scenarios' checks (scenario_hold.cc).
 void CheckKeycardSwipe(ScenarioRunner* r, ScenarioResult* result);
 void CheckSwordDraw(ScenarioRunner* r, ScenarioResult* result);
+void CheckWheelRegrip(ScenarioRunner* r, ScenarioResult* result);
 
 // Standard tolerances of the checks.
 inline constexpr double kPalmTolMm = 10;  // palm vs contact at the grab

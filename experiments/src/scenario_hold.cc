@@ -1,5 +1,6 @@
 // The demo scenarios that HOLD an object while it moves (scenario_checks.h):
-// a key card swiped through a reader, a sword drawn from its rack.
+// a key card swiped through a reader, a sword drawn from its rack,
+// a steering wheel turned and re-gripped.
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -15,6 +16,9 @@ constexpr double kMinSwipe_m = 0.1;
 // sword_draw: the thumb points toward the blade within this [deg] (the
 // cylinder grip tilts the hand 15° off the axis, SPEC §4 rule 1).
 constexpr double kMaxThumbBladeDeg = 30;
+// wheel_regrip: the wheel turns at least this far over both holds [deg].
+constexpr double kMinWheelTurnDeg = 110;
+
 // sword_draw: the sword rises at least this far out of its rack [m].
 constexpr double kMinDraw_m = 0.15;
 
@@ -33,8 +37,9 @@ void FingersOpenWhileHeld::Sample(const ScenarioRunner& r) {
   if (!r.framework().Info(id).reached) ++frames_;
 }
 
-void FingersOpenWhileHeld::Report(ScenarioResult* result) const {
-  result->Set("fingers_open_frames", frames_);
+void FingersOpenWhileHeld::Report(ScenarioResult* result,
+                                  const std::string& prefix) const {
+  result->Set(prefix + "fingers_open_frames", frames_);
   result->Require(frames_ == 0, "the fingers opened for " +
                                     std::to_string(frames_) +
                                     " frames while holding " + name_);
@@ -88,6 +93,37 @@ void CheckSwordDraw(ScenarioRunner* r, ScenarioResult* result) {
                   "sword drawn only " + std::to_string(drawn) + " m");
   result->Require(StillHolding(*r, "sword"), "the hand let go of the sword");
   RequireNoSelfContact(grip, result);
+}
+
+void CheckWheelRegrip(ScenarioRunner* r, ScenarioResult* result) {
+  // the first HOLD on primitive 0, the re-grip on primitive 1
+  GripProbe first("first", "wheel", ik::Arm::kRight, 0);
+  GripProbe second("second", "wheel", ik::Arm::kRight, 1);
+  FingersOpenWhileHeld open_first("first"), open_second("second");
+  const mjModel* m = r->model();
+  const int qpos = m->jnt_qposadr[mj_name2id(m, mjOBJ_JOINT, "wheel_hinge")];
+  double turned_deg = 0;
+  r->RunUntil(r->script().end_s, [&] {
+    first.Sample(*r);
+    second.Sample(*r);
+    open_first.Sample(*r);
+    open_second.Sample(*r);
+    turned_deg =
+        std::max(turned_deg, std::fabs(glm::degrees(r->data()->qpos[qpos])));
+  });
+  first.Report(result, "first_", kPalmTolMm, kDriftTolMm);
+  second.Report(result, "second_", kPalmTolMm, kDriftTolMm);
+  open_first.Report(result, "first_");
+  open_second.Report(result, "second_");
+  result->Set("turned_deg_max", turned_deg);
+  result->Require(turned_deg >= kMinWheelTurnDeg,
+                  "wheel turned only " + std::to_string(turned_deg) + " deg");
+  // the re-grip came after the first hold ended (its grab later)
+  result->Require(second.grab_s() > first.grab_s() && first.grab_s() > 0,
+                  "the second grip did not follow the first");
+  result->Require(!StillHolding(*r, "first") && StillHolding(*r, "second"),
+                  "the first HOLD did not end or the second does not hold");
+  RequireNoSelfContact(second, result);
 }
 
 }  // namespace objik::exp

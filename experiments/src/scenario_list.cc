@@ -168,6 +168,10 @@ const std::vector<Scenario>& DemoScenarios() {
        "scenes/demo/sword_draw.script",
        "grab a sword's hilt thumb toward the blade (direction), draw it",
        CheckSwordDraw},
+      {"wheel_regrip", "scenes/demo/wheel_regrip.xml",
+       "scenes/demo/wheel_regrip.script",
+       "steering wheel turned; HOLD ended and GRAB on the next primitive",
+       CheckWheelRegrip},
   };
   return scenarios;
 }
