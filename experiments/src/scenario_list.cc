@@ -13,11 +13,13 @@ namespace objik::exp {
 namespace {
 
 // Pass limits of the scenario-specific measurements.
-constexpr double kMinLift_m = 0.08;  // a picked-up object is lifted
-constexpr double kMaxTiltDeg = 2;    // issue 4: teapot tilt < 2°
-constexpr double kButtonTolMm = 3;   // issue 4: fingertip within 3 mm
-constexpr double kMaxLineDeg = 10;   // BOTH carry: palms vs shoulders
-constexpr double kMinTurnDeg = 30;   // lever_pull: the lever turned
+constexpr double kMinLift_m = 0.08;       // a picked-up object is lifted
+constexpr double kMaxTiltDeg = 2;         // issue 4: teapot tilt < 2°
+constexpr double kButtonTolMm = 3;        // issue 4: fingertip within 3 mm
+constexpr double kMaxLineDeg = 10;        // BOTH carry: palms vs shoulders
+constexpr double kMinTurnDeg = 30;        // lever_pull: the lever turned
+constexpr double kMinBend_m = 0.15;       // trunk_pickup: the shoulder drops
+constexpr double kMinTrunkLift_m = 0.25;  // trunk_pickup: out of the trunk
 
 std::string Mm(double m) { return std::to_string(1e3 * m) + " mm"; }
 
@@ -36,6 +38,31 @@ void CheckBookPickup(ScenarioRunner* r, ScenarioResult* result) {
   const double lift = book->Position().z - z0;
   result->Set("lift_m", lift);
   result->Require(lift >= kMinLift_m, "book lifted only " + Mm(lift));
+  RequireNoSelfContact(grip, result);
+}
+
+// trunk_pickup: the character bends (its shoulder drops) while grabbing
+// the parcel, then stands up with it out of the trunk.
+void CheckTrunkPickup(ScenarioRunner* r, ScenarioResult* result) {
+  GripProbe grip("parcel", "parcel", ik::Arm::kRight);
+  const sim::MujocoObject* parcel = r->FindObject("parcel");
+  const ik::Character& c = *r->world().characters()[0];
+  const ik::BoneId shoulder = r->skeleton(0).arms[0].upper_arm;
+  const double z0 = parcel->Position().z;
+  const double shoulder_z0 = c.BonePosition(shoulder).z;
+  double shoulder_z_min = shoulder_z0;
+  r->RunUntil(r->script().end_s, [&] {
+    grip.Sample(*r);
+    shoulder_z_min = std::min(shoulder_z_min, c.BonePosition(shoulder).z);
+  });
+  grip.Report(result, "", kPalmTolMm, kDriftTolMm);
+  const double bend = shoulder_z0 - shoulder_z_min;
+  const double lift = parcel->Position().z - z0;
+  result->Set("shoulder_drop_m", bend);
+  result->Set("lift_m", lift);
+  result->Require(bend >= kMinBend_m,
+                  "the character bent only " + Mm(bend) + " down");
+  result->Require(lift >= kMinTrunkLift_m, "parcel lifted only " + Mm(lift));
   RequireNoSelfContact(grip, result);
 }
 
@@ -172,6 +199,10 @@ const std::vector<Scenario>& DemoScenarios() {
        "scenes/demo/wheel_regrip.script",
        "steering wheel turned; HOLD ended and GRAB on the next primitive",
        CheckWheelRegrip},
+      {"trunk_pickup", "scenes/demo/trunk_pickup.xml",
+       "scenes/demo/trunk_pickup.script",
+       "bend into a car trunk, grab a parcel, stand up carrying it",
+       CheckTrunkPickup},
   };
   return scenarios;
 }
