@@ -7,11 +7,14 @@
   Script: trunk_pickup.script.
   Character: the fixed humanoid at the origin, facing +x (humanoid_common.xml
   / humanoid_body.xml, 85 hinges, 85 motors).
-  The car's rear (static): bumper x 0.40 .. 0.50 m, top 0.60 m; trunk floor
-  from x = 0.50 m, top 0.62 m; side walls at y = +-0.55 m. The parcel
-  (objects/parcel.xml, 0.32 x 0.24 x 0.08 m) lies on the floor, long edge
-  across (along y), its near edge on the floor's edge, centre
-  (0.62, -0.32, 0.66).
+  The car's rear (static): bumper x 0.32 .. 0.42 m, top 0.60 m; trunk floor
+  from x = 0.42 m, top 0.62 m; side walls at y = +-0.55 m. The parcel
+  (objects/parcel.xml, 0.32 x 0.24 x 0.08 m) stands on its end on the
+  floor at the trunk's edge (its long edge up, its thin side across),
+  centre (0.54, -0.20, 0.78): the one-hand box grip on its near face has
+  the fingers pointing down, as the bent-over arm hangs (lying flat, the
+  grip asks for more wrist extension than the range and the palm ends
+  70 mm off).
   DOF: 85 + 6 (parcel); actuators: 85.
 -->
 <mujoco model="objik_demo_trunk_pickup">
@@ -43,15 +46,15 @@
 
     <!-- the car's rear (static): bumper, trunk floor, side walls, seat back -->
     <body name="car" pos="0 0 0">
-      <geom name="bumper" type="box" pos="0.45 0 0.475" size="0.05 0.60 0.125" material="paint"/>
-      <geom name="car_body" type="box" pos="0.90 0 0.35" size="0.40 0.60 0.25" material="paint"/>
-      <geom name="trunk_floor" type="box" pos="0.90 0 0.61" size="0.40 0.55 0.01" material="carpet"/>
-      <geom name="trunk_wall_r" type="box" pos="0.90 -0.575 0.80" size="0.40 0.025 0.20" material="paint"/>
-      <geom name="trunk_wall_l" type="box" pos="0.90 0.575 0.80" size="0.40 0.025 0.20" material="paint"/>
+      <geom name="bumper" type="box" pos="0.37 0 0.475" size="0.05 0.60 0.125" material="paint"/>
+      <geom name="car_body" type="box" pos="0.86 0 0.35" size="0.44 0.60 0.25" material="paint"/>
+      <geom name="trunk_floor" type="box" pos="0.86 0 0.61" size="0.44 0.55 0.01" material="carpet"/>
+      <geom name="trunk_wall_r" type="box" pos="0.86 -0.575 0.80" size="0.44 0.025 0.20" material="paint"/>
+      <geom name="trunk_wall_l" type="box" pos="0.86 0.575 0.80" size="0.44 0.025 0.20" material="paint"/>
       <geom name="seat_back" type="box" pos="1.28 0 0.85" size="0.02 0.55 0.25" material="carpet"/>
     </body>
 
-    <body name="parcel" pos="0.62 -0.32 0.66" euler="0 0 90">
+    <body name="parcel" pos="0.54 -0.20 0.78" quat="0.5 -0.5 -0.5 -0.5">
       <include file="../objects/parcel.xml"/>
     </body>
   </worldbody>
