@@ -6,6 +6,8 @@
 
 #include <cstdio>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace objik::exp {
 namespace {
@@ -69,6 +71,54 @@ TEST(ScenarioRunner, MovesAPinnedObjectAlongItsPath) {
   EXPECT_NEAR(p.x, 0.4, 1e-6);
   EXPECT_NEAR(p.y, -0.2, 1e-6);
   EXPECT_NEAR(p.z, 1.2, 1e-6);
+}
+
+// Every scenario of issue 4 §4 that is scripted passes its own checks
+// (scenario_list.cc, scenario_hold.cc, scenario_throw.cc): hand on the
+// contact point, fingers closed, no self-contact, the object where it
+// should be.
+class DemoScenario : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DemoScenario, PassesItsChecks) {
+  const Scenario* scenario = FindScenario(GetParam());
+  ASSERT_NE(scenario, nullptr);
+  const ScenarioResult result = RunScenario(*scenario, Source());
+  EXPECT_TRUE(result.pass) << result.note;
+  EXPECT_EQ(result.Get("self_contacts_max"), 0);
+}
+
+std::vector<std::string> ScenarioNames() {
+  std::vector<std::string> names;
+  for (const Scenario& scenario : DemoScenarios()) {
+    names.push_back(scenario.name);
+  }
+  return names;
+}
+
+INSTANTIATE_TEST_SUITE_P(Demo, DemoScenario,
+                         ::testing::ValuesIn(ScenarioNames()),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           return info.param;
+                         });
+
+// The button press puts the index fingertip itself on the button (the
+// wrist target aimed through the hand the wrist can take), not only the
+// thesis's virtual palm point.
+TEST(ScenarioChecks, ButtonPressPutsTheFingertipOnTheButton) {
+  const ScenarioResult result =
+      RunScenario(*FindScenario("button_press"), Source());
+  EXPECT_LE(result.Get("fingertip_err_mm_max"), 3);
+  EXPECT_LE(result.Get("tip_err_mm"), 3);
+}
+
+// The re-grip ends the first HOLD and closes on the next primitive.
+TEST(ScenarioChecks, WheelRegripGrabsTheNextPrimitiveAfterTheFirstHold) {
+  const ScenarioResult result =
+      RunScenario(*FindScenario("wheel_regrip"), Source());
+  EXPECT_EQ(result.Get("first_grabbed"), 1);
+  EXPECT_EQ(result.Get("second_grabbed"), 1);
+  EXPECT_GT(result.Get("second_grab_s"), result.Get("first_grab_s"));
+  EXPECT_LE(result.Get("second_palm_err_mm"), 10);
 }
 
 // Prints every scenario's result (run with --gtest_also_run_disabled_tests).
