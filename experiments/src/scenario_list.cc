@@ -13,13 +13,14 @@ namespace objik::exp {
 namespace {
 
 // Pass limits of the scenario-specific measurements.
-constexpr double kMinLift_m = 0.08;       // a picked-up object is lifted
-constexpr double kMaxTiltDeg = 2;         // issue 4: teapot tilt < 2°
-constexpr double kButtonTolMm = 3;        // issue 4: fingertip within 3 mm
-constexpr double kMaxLineDeg = 10;        // BOTH carry: palms vs shoulders
-constexpr double kMinTurnDeg = 30;        // lever_pull: the lever turned
-constexpr double kMinBend_m = 0.15;       // trunk_pickup: the shoulder drops
-constexpr double kMinTrunkLift_m = 0.25;  // trunk_pickup: out of the trunk
+constexpr double kMinLift_m = 0.08;          // a picked-up object is lifted
+constexpr double kMaxTiltDeg = 2;            // issue 4: teapot tilt < 2°
+constexpr double kButtonTolMm = 3;           // issue 4: fingertip within 3 mm
+constexpr double kMaxLineDeg = 10;           // BOTH carry: palms vs shoulders
+constexpr double kMinTurnDeg = 30;           // lever_pull: the lever turned
+constexpr double kMinBend_m = 0.15;          // trunk_pickup: the shoulder drops
+constexpr double kMinTrunkLift_m = 0.25;     // trunk_pickup: out of the trunk
+constexpr double kMaxHandoverDrop_m = 0.01;  // book_handover: held on
 
 std::string Mm(double m) { return std::to_string(1e3 * m) + " mm"; }
 
@@ -64,6 +65,39 @@ void CheckTrunkPickup(ScenarioRunner* r, ScenarioResult* result) {
                   "the character bent only " + Mm(bend) + " down");
   result->Require(lift >= kMinTrunkLift_m, "parcel lifted only " + Mm(lift));
   RequireNoSelfContact(grip, result);
+}
+
+// book_handover: the second character takes the book out of the first
+// one's hand and holds it on its own after the first let go.
+void CheckBookHandover(ScenarioRunner* r, ScenarioResult* result) {
+  GripProbe giver("book", "book", ik::Arm::kRight);
+  GripProbe taker("taker", "book", ik::Arm::kRight, 0, 0, 1);
+  const sim::MujocoObject* book = r->FindObject("book");
+  double released_z = NAN, lowest_after = NAN;
+  r->RunUntil(r->script().end_s, [&] {
+    giver.Sample(*r);
+    taker.Sample(*r);
+    if (r->InteractionId("book") >= 0 || !giver.grabbed()) return;
+    // after the giver let go: the book stays up, in the taker's hand
+    const double z = book->Position().z;
+    if (std::isnan(released_z)) released_z = z;
+    lowest_after = std::isnan(lowest_after) ? z : std::min(lowest_after, z);
+  });
+  giver.Report(result, "giver_", kPalmTolMm, kDriftTolMm);
+  taker.Report(result, "taker_", kPalmTolMm, kDriftTolMm);
+  const double drop = released_z - lowest_after;
+  result->Set("drop_after_release_m", drop);
+  result->Require(!std::isnan(drop), "the giver never let go of the book");
+  result->Require(drop <= kMaxHandoverDrop_m,
+                  "the book dropped " + Mm(drop) + " after the release");
+  result->Require(r->framework().Info(r->InteractionId("taker")).places_object,
+                  "the taker does not carry the book");
+  const int contacts =
+      std::max(giver.self_contacts_max(), taker.self_contacts_max());
+  result->Set("self_contacts_max", contacts);
+  result->Require(contacts == 0, "an arm touched its body (" +
+                                     giver.first_self_contact() + " " +
+                                     taker.first_self_contact() + ")");
 }
 
 // button_press: the index fingertip on the button within 3 mm while held.
@@ -203,6 +237,9 @@ const std::vector<Scenario>& DemoScenarios() {
        "scenes/demo/trunk_pickup.script",
        "bend into a car trunk, grab a parcel, stand up carrying it",
        CheckTrunkPickup},
+      {"book_handover", "scenes/demo/book_handover.xml",
+       "scenes/demo/book_handover.script",
+       "one character hands a book to a second character", CheckBookHandover},
   };
   return scenarios;
 }
