@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "objik/exp/scenario.h"
+
 namespace objik::exp {
 namespace {
 
@@ -114,10 +116,9 @@ TEST(ReadScriptFile, NamesAMissingFile) {
 }
 
 TEST(ReadScriptFile, ParsesEveryDemoScript) {
-  for (const char* name : {"book_pickup", "button_press", "teapot_steady",
-                           "throw", "crate_two_hand", "lever_pull"}) {
+  for (const Scenario& scenario : DemoScenarios()) {
     const std::string path =
-        std::string(OBJIK_SOURCE_DIR) + "/scenes/demo/" + name + ".script";
+        std::string(OBJIK_SOURCE_DIR) + "/" + scenario.script;
     EXPECT_NO_THROW(ReadScriptFile(path)) << path;
   }
 }
