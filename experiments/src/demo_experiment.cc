@@ -28,11 +28,11 @@ class DemoExperiment final : public Experiment {
           [sink](sim::Stepper* s) { sink->AddTiming(s->timing()); });
       passed += result.pass ? 1 : 0;
       // the two-hand scenario reports its right hand in the common columns,
-      // the re-grip its first grip, the button its fingertip (tip_err_mm)
-      // as the contact error
+      // the re-grip its first grip, the hand-over the giver's, the button
+      // its fingertip (tip_err_mm) as the contact error
       auto get = [&result](const std::string& key) {
         for (const std::string& name :
-             {key, "right_" + key, "first_" + key,
+             {key, "right_" + key, "first_" + key, "giver_" + key,
               key == "palm_err_mm" ? "tip_err_mm" : key}) {
           const double value = result.Get(name);
           if (value == value) return value;
