@@ -43,8 +43,7 @@ TEST(ReachableHand, BeyondTheRangeIsAHandTheHingesTake) {
   EXPECT_GT(RotationAngle(R_WH, ik.pose.R_WH), 5 * d);
   // the hinges at the best fit within their limits turn the hand so
   const WristSplit fit = SplitWrist(
-      out, glm::normalize(glm::conjugate(ik.pose.R_WF) * ik.pose.R_WH),
-      10 * d);
+      out, glm::normalize(glm::conjugate(ik.pose.R_WF) * ik.pose.R_WH), 10 * d);
   EXPECT_FALSE(fit.exact);
   EXPECT_GE(fit.first_rad, -70 * d - 1e-9);
   EXPECT_GE(fit.second_rad, -20 * d - 1e-9);
