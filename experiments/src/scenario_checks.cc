@@ -78,7 +78,7 @@ ik::GraspResult GraspNow(const ScenarioRunner& r, int character,
   return job.Run();
 }
 
-int SelfContacts(const ScenarioRunner& r, int character) {
+int SelfContacts(const ScenarioRunner& r, int character, std::string* first) {
   const mjModel* m = r.model();
   const mjData* d = r.data();
   const sim::MujocoCharacter& c = *r.world().characters()[character];
@@ -90,7 +90,14 @@ int SelfContacts(const ScenarioRunner& r, int character) {
     if (b1 == ik::kNoBone || b2 == ik::kNoBone) continue;
     const int a1 = ArmOfBone(skeleton, b1);
     const int a2 = ArmOfBone(skeleton, b2);
-    if ((a1 >= 0 || a2 >= 0) && a1 != a2) ++count;
+    if ((a1 < 0 && a2 < 0) || a1 == a2) continue;
+    if (first && count == 0) {
+      const int body1 = m->geom_bodyid[d->contact[i].geom1];
+      const int body2 = m->geom_bodyid[d->contact[i].geom2];
+      *first = std::string(mj_id2name(m, mjOBJ_BODY, body1)) + "-" +
+               mj_id2name(m, mjOBJ_BODY, body2);
+    }
+    ++count;
   }
   return count;
 }
@@ -102,27 +109,36 @@ double TiltDeg(const sim::MujocoObject& object, const ik::Vec3& z0_W) {
   return glm::degrees(std::acos(cosine));
 }
 
+ik::Vec3 SitePosition(const ScenarioRunner& r, const std::string& site) {
+  const int id = mj_name2id(r.model(), mjOBJ_SITE, site.c_str());
+  if (id < 0) return ik::Vec3(kNaN);
+  const mjtNum* p = r.data()->site_xpos + 3 * id;
+  return ik::Vec3(p[0], p[1], p[2]);
+}
+
 double SiteDistance(const ScenarioRunner& r, const std::string& site,
                     const ik::Vec3& p_W) {
-  const mjModel* m = r.model();
-  const int id = mj_name2id(m, mjOBJ_SITE, site.c_str());
-  if (id < 0) return kNaN;
-  const mjtNum* p = r.data()->site_xpos + 3 * id;
-  return glm::length(ik::Vec3(p[0], p[1], p[2]) - p_W);
+  return glm::length(SitePosition(r, site) - p_W);
 }
 
 GripProbe::GripProbe(std::string interaction, std::string object, ik::Arm arm,
-                     int primitive, int direction, int character)
+                     int primitive, int direction, int character,
+                     std::string tip_site)
     : interaction_(std::move(interaction)),
       object_(std::move(object)),
+      tip_site_(std::move(tip_site)),
       arm_(arm),
       primitive_(primitive),
       direction_(direction),
       character_(character) {}
 
 void GripProbe::Sample(const ScenarioRunner& r) {
-  self_contacts_max_ =
-      std::max(self_contacts_max_, SelfContacts(r, character_));
+  std::string pair;
+  const int contacts = SelfContacts(r, character_, &pair);
+  if (contacts > 0 && first_contact_.empty()) {
+    first_contact_ = pair + " at " + std::to_string(r.time()) + " s";
+  }
+  self_contacts_max_ = std::max(self_contacts_max_, contacts);
   if (ended_) return;
   const int id = r.InteractionId(interaction_);
   if (id_ >= 0 && id != id_) {
@@ -132,7 +148,8 @@ void GripProbe::Sample(const ScenarioRunner& r) {
   if (id < 0) return;
   id_ = id;
   const sim::MujocoObject* object = r.FindObject(object_);
-  const ik::Vec3 palm = PalmOf(r, character_, arm_);
+  const ik::Vec3 palm = tip_site_.empty() ? PalmOf(r, character_, arm_)
+                                          : SitePosition(r, tip_site_);
   const ik::Vec3 p_WO = object->Position();
   const ik::Quat R_WO = object->Rotation();
   if (!grabbed_) {
@@ -141,7 +158,8 @@ void GripProbe::Sample(const ScenarioRunner& r) {
     grab_s_ = r.time();
     const ik::GraspResult grasp =
         GraspNow(r, character_, *object, arm_, primitive_, direction_);
-    palm_err_mm_ = 1e3 * glm::length(palm - grasp.p_WC);
+    const ik::Vec3& contact = tip_site_.empty() ? grasp.p_WC : grasp.p_WI;
+    palm_err_mm_ = 1e3 * glm::length(palm - contact);
     p_OH_ = glm::conjugate(R_WO) * (palm - p_WO);
     return;
   }
@@ -153,17 +171,26 @@ void GripProbe::Report(ScenarioResult* result, const std::string& prefix,
                        double palm_tol_mm, double drift_tol_mm) const {
   result->Set(prefix + "grabbed", grabbed_ ? 1 : 0);
   result->Set(prefix + "grab_s", grabbed_ ? grab_s_ : kNaN);
-  result->Set(prefix + "palm_err_mm", grabbed_ ? palm_err_mm_ : kNaN);
+  const std::string point = tip_site_.empty() ? "palm" : "tip";
+  result->Set(prefix + point + "_err_mm", grabbed_ ? palm_err_mm_ : kNaN);
   result->Set(prefix + "drift_mm_max", grabbed_ ? drift_mm_max_ : kNaN);
   const std::string who = ArmPrefix(arm_) + "hand";
   result->Require(grabbed_, who + " never closed on " + object_);
   if (!grabbed_) return;
   result->Require(palm_err_mm_ <= palm_tol_mm,
-                  who + " palm " + std::to_string(palm_err_mm_) +
+                  who + " " + point + " " + std::to_string(palm_err_mm_) +
                       " mm from the contact point");
   result->Require(drift_mm_max_ <= drift_tol_mm,
                   who + " drifted " + std::to_string(drift_mm_max_) +
                       " mm off the glued contact");
+}
+
+void RequireNoSelfContact(const GripProbe& probe, ScenarioResult* result) {
+  result->Set("self_contacts_max", probe.self_contacts_max());
+  result->Require(probe.self_contacts_max() == 0,
+                  "arm touched the body (" +
+                      std::to_string(probe.self_contacts_max()) +
+                      " contacts; first " + probe.first_self_contact() + ")");
 }
 
 }  // namespace objik::exp

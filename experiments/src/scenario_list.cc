@@ -13,21 +13,16 @@ namespace objik::exp {
 namespace {
 
 // Pass limits of the scenario-specific measurements.
-constexpr double kMinLift_m = 0.08;  // a picked-up object is lifted
-constexpr double kMaxTiltDeg = 2;    // issue 4: teapot tilt < 2°
-constexpr double kButtonTolMm = 3;   // issue 4: fingertip within 3 mm
-constexpr double kMaxLineDeg = 10;   // BOTH carry: palms vs shoulders
-constexpr double kMinTurnDeg = 30;   // lever_pull: the lever turned
+constexpr double kMinLift_m = 0.08;          // a picked-up object is lifted
+constexpr double kMaxTiltDeg = 2;            // issue 4: teapot tilt < 2°
+constexpr double kButtonTolMm = 3;           // issue 4: fingertip within 3 mm
+constexpr double kMaxLineDeg = 10;           // BOTH carry: palms vs shoulders
+constexpr double kMinTurnDeg = 30;           // lever_pull: the lever turned
+constexpr double kMinBend_m = 0.15;          // trunk_pickup: the shoulder drops
+constexpr double kMinTrunkLift_m = 0.25;     // trunk_pickup: out of the trunk
+constexpr double kMaxHandoverDrop_m = 0.01;  // book_handover: held on
 
 std::string Mm(double m) { return std::to_string(1e3 * m) + " mm"; }
-
-// Self-contact of the character during the scenario.
-void RequireNoSelfContact(const GripProbe& probe, ScenarioResult* result) {
-  result->Set("self_contacts_max", probe.self_contacts_max());
-  result->Require(probe.self_contacts_max() == 0,
-                  "arm touched the body (" +
-                      std::to_string(probe.self_contacts_max()) + " contacts)");
-}
 
 // Runs to the end sampling the probe.
 void RunSampling(ScenarioRunner* r, GripProbe* probe) {
@@ -47,9 +42,68 @@ void CheckBookPickup(ScenarioRunner* r, ScenarioResult* result) {
   RequireNoSelfContact(grip, result);
 }
 
+// trunk_pickup: the character bends (its shoulder drops) while grabbing
+// the parcel, then stands up with it out of the trunk.
+void CheckTrunkPickup(ScenarioRunner* r, ScenarioResult* result) {
+  GripProbe grip("parcel", "parcel", ik::Arm::kRight);
+  const sim::MujocoObject* parcel = r->FindObject("parcel");
+  const ik::Character& c = *r->world().characters()[0];
+  const ik::BoneId shoulder = r->skeleton(0).arms[0].upper_arm;
+  const double z0 = parcel->Position().z;
+  const double shoulder_z0 = c.BonePosition(shoulder).z;
+  double shoulder_z_min = shoulder_z0;
+  r->RunUntil(r->script().end_s, [&] {
+    grip.Sample(*r);
+    shoulder_z_min = std::min(shoulder_z_min, c.BonePosition(shoulder).z);
+  });
+  grip.Report(result, "", kPalmTolMm, kDriftTolMm);
+  const double bend = shoulder_z0 - shoulder_z_min;
+  const double lift = parcel->Position().z - z0;
+  result->Set("shoulder_drop_m", bend);
+  result->Set("lift_m", lift);
+  result->Require(bend >= kMinBend_m,
+                  "the character bent only " + Mm(bend) + " down");
+  result->Require(lift >= kMinTrunkLift_m, "parcel lifted only " + Mm(lift));
+  RequireNoSelfContact(grip, result);
+}
+
+// book_handover: the second character takes the book out of the first
+// one's hand and holds it on its own after the first let go.
+void CheckBookHandover(ScenarioRunner* r, ScenarioResult* result) {
+  GripProbe giver("book", "book", ik::Arm::kRight);
+  GripProbe taker("taker", "book", ik::Arm::kRight, 0, 0, 1);
+  const sim::MujocoObject* book = r->FindObject("book");
+  double released_z = NAN, lowest_after = NAN;
+  r->RunUntil(r->script().end_s, [&] {
+    giver.Sample(*r);
+    taker.Sample(*r);
+    if (r->InteractionId("book") >= 0 || !giver.grabbed()) return;
+    // after the giver let go: the book stays up, in the taker's hand
+    const double z = book->Position().z;
+    if (std::isnan(released_z)) released_z = z;
+    lowest_after = std::isnan(lowest_after) ? z : std::min(lowest_after, z);
+  });
+  giver.Report(result, "giver_", kPalmTolMm, kDriftTolMm);
+  taker.Report(result, "taker_", kPalmTolMm, kDriftTolMm);
+  const double drop = released_z - lowest_after;
+  result->Set("drop_after_release_m", drop);
+  result->Require(!std::isnan(drop), "the giver never let go of the book");
+  result->Require(drop <= kMaxHandoverDrop_m,
+                  "the book dropped " + Mm(drop) + " after the release");
+  result->Require(r->framework().Info(r->InteractionId("taker")).places_object,
+                  "the taker does not carry the book");
+  const int contacts =
+      std::max(giver.self_contacts_max(), taker.self_contacts_max());
+  result->Set("self_contacts_max", contacts);
+  result->Require(contacts == 0, "an arm touched its body (" +
+                                     giver.first_self_contact() + " " +
+                                     taker.first_self_contact() + ")");
+}
+
 // button_press: the index fingertip on the button within 3 mm while held.
 void CheckButtonPress(ScenarioRunner* r, ScenarioResult* result) {
-  GripProbe grip("panel", "panel", ik::Arm::kRight);
+  // the index fingertip is the button's contact (SPEC §4 rule 5)
+  GripProbe grip("panel", "panel", ik::Arm::kRight, 0, 0, 0, "r_index_tip");
   const sim::MujocoObject* panel = r->FindObject("panel");
   const ik::Primitive& button = panel->Primitives()[0];
   double tip_max = 0;
@@ -62,7 +116,7 @@ void CheckButtonPress(ScenarioRunner* r, ScenarioResult* result) {
     tip_max = std::max(tip_max, SiteDistance(*r, "r_index_tip", p_WB));
     ++held_steps;
   });
-  grip.Report(result, "", kPalmTolMm, kDriftTolMm);
+  grip.Report(result, "", kButtonTolMm, kDriftTolMm);
   result->Set("fingertip_err_mm_max", held_steps ? 1e3 * tip_max : NAN);
   result->Require(held_steps > 0 && 1e3 * tip_max <= kButtonTolMm,
                   "index fingertip " + Mm(tip_max) + " from the button");
@@ -134,13 +188,10 @@ void CheckLeverPull(ScenarioRunner* r, ScenarioResult* result) {
         std::max(turned_deg, std::fabs(glm::degrees(r->data()->qpos[qpos])));
   });
   grip.Report(result, "", kPalmTolMm, kDriftTolMm);
-  const int id = r->InteractionId("lever");
   result->Set("turned_deg_max", turned_deg);
   result->Require(turned_deg >= kMinTurnDeg,
                   "lever turned only " + std::to_string(turned_deg) + " deg");
-  result->Require(r->framework().Info(id).alive &&
-                      r->framework().Info(id).action == ik::Action::kHold,
-                  "the hand let go of the lever");
+  result->Require(StillHolding(*r, "lever"), "the hand let go of the lever");
   RequireNoSelfContact(grip, result);
 }
 
@@ -170,6 +221,25 @@ const std::vector<Scenario>& DemoScenarios() {
        "scenes/demo/lever_pull.script",
        "HOLD a lever's knob (sphere with normal) while it turns",
        CheckLeverPull},
+      {"keycard_swipe", "scenes/demo/keycard_swipe.xml",
+       "scenes/demo/keycard_swipe.script",
+       "HOLD a key card by its edge while it is swiped through a reader",
+       CheckKeycardSwipe},
+      {"sword_draw", "scenes/demo/sword_draw.xml",
+       "scenes/demo/sword_draw.script",
+       "grab a sword's hilt thumb toward the blade (direction), draw it",
+       CheckSwordDraw},
+      {"wheel_regrip", "scenes/demo/wheel_regrip.xml",
+       "scenes/demo/wheel_regrip.script",
+       "steering wheel turned; HOLD ended and GRAB on the next primitive",
+       CheckWheelRegrip},
+      {"trunk_pickup", "scenes/demo/trunk_pickup.xml",
+       "scenes/demo/trunk_pickup.script",
+       "bend into a car trunk, grab a parcel, stand up carrying it",
+       CheckTrunkPickup},
+      {"book_handover", "scenes/demo/book_handover.xml",
+       "scenes/demo/book_handover.script",
+       "one character hands a book to a second character", CheckBookHandover},
   };
   return scenarios;
 }
