@@ -80,6 +80,11 @@ struct ArmMeasure {
   double want_ext_deg = std::nan("");
   double want_ulnar_deg = std::nan("");
   double want_twist_deg = std::nan("");
+  // How far [deg] the wrist's joints, with the forearm where it is, leave
+  // the hand from the contact frame at best (ik::WristMissDeg; without
+  // described wrist hinges the wanted angles' excess over ik::WristRanges):
+  // > 0 = no arm solve puts this forearm's hand on the contact frame.
+  double want_miss_deg = std::nan("");
   ik::Vec3 p_W_palm{0.0};        // palm point now
   ik::Vec3 p_WC{0.0};            // contact point now
 };

@@ -49,7 +49,7 @@ struct TrialSetup {
   PrimitiveRef ref;
   ik::Arm arm = ik::Arm::kRight;
   bool far = false;
-  ik::Vec3 p_WP{0.0};       // where the primitive is placed
+  ik::Vec3 p_WP{0.0};  // where the primitive is placed
   ik::Quat R_WO{1, 0, 0, 0};
 };
 
@@ -67,27 +67,24 @@ struct TrialOutcome {
 };
 
 // Draws a placement over `arm`'s workspace (`far`: beyond its reach).
-TrialSetup DrawSetup(const TrialWorld& tw, const PrimitiveRef& ref,
-                     ik::Arm arm, bool far,
-                     TrialRandom* random) {
+TrialSetup DrawSetup(const TrialWorld& tw, const PrimitiveRef& ref, ik::Arm arm,
+                     bool far, TrialRandom* random) {
   TrialSetup setup{ref, arm, far};
   const ik::BodyAxes& axes = tw.skeleton().axes_rest;
   const ik::Vec3 outward = arm == ik::Arm::kLeft ? -axes.right : axes.right;
   const ik::Vec3 p_WS = tw.rest_shoulder(arm);
   const double length = tw.arm_length(arm);
-  const double hand_len =
-      tw.skeleton().arms[ik::ArmIndex(arm)].rig.hand_len;
+  const double hand_len = tw.skeleton().arms[ik::ArmIndex(arm)].rig.hand_len;
   for (;;) {
     const double az = random->Uniform(kAzimuthMinDeg, kAzimuthMaxDeg);
     const double el = random->Uniform(kElevationMinDeg, kElevationMaxDeg);
-    const double r =
-        kWristToContact * hand_len +
-        length * (far ? random->Uniform(kFarMin, kFarMax)
-                      : random->Uniform(kNearMin, kNearMax));
+    const double r = kWristToContact * hand_len +
+                     length * (far ? random->Uniform(kFarMin, kFarMax)
+                                   : random->Uniform(kNearMin, kNearMax));
     const double ca = std::cos(az * kDegToRad), sa = std::sin(az * kDegToRad);
-    const ik::Vec3 dir = std::cos(el * kDegToRad) *
-                             (ca * axes.forward + sa * outward) +
-                         std::sin(el * kDegToRad) * axes.up;
+    const ik::Vec3 dir =
+        std::cos(el * kDegToRad) * (ca * axes.forward + sa * outward) +
+        std::sin(el * kDegToRad) * axes.up;
     setup.p_WP = p_WS + r * dir;
     const ik::Vec3 rel = setup.p_WP - p_WS;
     if (glm::dot(rel, axes.forward) >= kTorsoClear_m ||
@@ -95,8 +92,8 @@ TrialSetup DrawSetup(const TrialWorld& tw, const PrimitiveRef& ref,
       break;
     }
   }
-  setup.R_WO = PresentObject(tw, ref, arm, setup.p_WP, kYawDeg, kTiltDeg,
-                             random);
+  setup.R_WO =
+      PresentObject(tw, ref, arm, setup.p_WP, kYawDeg, kTiltDeg, random);
   return setup;
 }
 
@@ -138,12 +135,11 @@ TrialOutcome RunTrial(TrialWorld* tw, const TrialSetup& setup,
                       ik::IkMethod method, ResultSink* sink) {
   TrialOutcome out;
   tw->ResetTrial(setup.ref.object);
-  tw->PlacePrimitive(setup.ref.object, setup.ref.index, setup.p_WP,
-                     setup.R_WO);
+  tw->PlacePrimitive(setup.ref.object, setup.ref.index, setup.p_WP, setup.R_WO);
   double grabbed_at_s = 0;
-  const int id = GrabAndWait(tw, setup.ref, setup.arm, kDuration_s,
-                             kDuration_s + kTimeoutExtra_s, sink, nullptr,
-                             &grabbed_at_s);
+  const int id =
+      GrabAndWait(tw, setup.ref, setup.arm, kDuration_s,
+                  kDuration_s + kTimeoutExtra_s, sink, nullptr, &grabbed_at_s);
   out.grabbed = std::isfinite(grabbed_at_s);
   out.time_to_grab_ms = 1e3 * grabbed_at_s;
   const ik::Framework& fw = tw->framework();
@@ -159,6 +155,30 @@ TrialOutcome RunTrial(TrialWorld* tw, const TrialSetup& setup,
   out.self_contacts = tw->SelfContacts(setup.arm);
   out.solve_ns = TimeSolve(tw, id, setup.arm, method);
   return out;
+}
+
+// The reachable, grabbed trials whose contact frame the wrist's joints can
+// take (in_range: want_miss_deg within kJointLimitSlackDeg): their count and
+// palm / axis errors, apart from the trials whose grip asks the wrist for
+// the impossible.
+void SetInRangeMetrics(const CsvTable& table, ResultSink* sink) {
+  const std::vector<double> reachable = table.Column("reachable"),
+                            grabbed = table.Column("grabbed"),
+                            in_range = table.Column("in_range"),
+                            palm = table.Column("palm_err_mm"),
+                            axis = table.Column("axis_err_deg");
+  int count = 0;
+  std::vector<double> p, a;
+  for (size_t i = 0; i < reachable.size(); ++i) {
+    if (reachable[i] == 0 || in_range[i] == 0) continue;
+    ++count;
+    if (grabbed[i] == 0) continue;
+    p.push_back(palm[i]);
+    a.push_back(axis[i]);
+  }
+  sink->SetMetric("in_range_reachable", count);
+  sink->SetMetric("palm_err_mm_p95_in_range", Percentile(p, 95));
+  sink->SetMetric("axis_err_deg_p95_in_range", Percentile(a, 95));
 }
 
 // palm_err_mm_p95_KIND and axis_err_deg_p95_KIND per primitive kind
@@ -193,9 +213,7 @@ void SetReachMetrics(const CsvTable& table,
   const std::vector<double> grabbed = table.Column("grabbed");
   std::vector<bool> grabbed_of_reachable, fingers_open, self, limits;
   std::vector<double> palm, wrist, axis, comfort, time;
-  const auto column = [&table](const char* name) {
-    return table.Column(name);
-  };
+  const auto column = [&table](const char* name) { return table.Column(name); };
   const std::vector<double> palm_all = column("palm_err_mm"),
                             wrist_all = column("wrist_err_mm"),
                             axis_all = column("axis_err_deg"),
@@ -235,6 +253,7 @@ void SetReachMetrics(const CsvTable& table,
   sink->SetMetric("palm_err_mm_max", Max(palm));
   sink->SetMetric("axis_err_deg_max", Max(axis));
   SetPerKindMetrics(table, kinds, sink);
+  SetInRangeMetrics(table, sink);
 }
 
 const char* ArmName(ik::Arm arm) {
@@ -253,36 +272,72 @@ class ReachExperiment final : public Experiment {
     const std::vector<PrimitiveRef> refs = ScenePrimitives(tw.world());
 
     TrialRandom random(static_cast<std::uint64_t>(config.seed));
-    CsvTable* table = sink->AddTable(
-        {"trial", "object", "primitive", "kind", "arm", "placed_far",
-         "reachable", "grabbed", "time_to_grab_ms", "palm_err_mm",
-         "wrist_err_mm", "axis_err_deg", "wrist_ext_deg", "wrist_ulnar_deg",
-         "comfort_dev_deg", "want_ext_deg", "want_ulnar_deg",
-         "want_twist_deg", "self_contacts", "joint_limit_excess_deg",
-         "finger_flex_deg", "target_reach", "x", "y", "z"});
+    CsvTable* table = sink->AddTable({"trial",
+                                      "object",
+                                      "primitive",
+                                      "kind",
+                                      "arm",
+                                      "placed_far",
+                                      "reachable",
+                                      "grabbed",
+                                      "time_to_grab_ms",
+                                      "palm_err_mm",
+                                      "wrist_err_mm",
+                                      "axis_err_deg",
+                                      "wrist_ext_deg",
+                                      "wrist_ulnar_deg",
+                                      "comfort_dev_deg",
+                                      "want_ext_deg",
+                                      "want_ulnar_deg",
+                                      "want_twist_deg",
+                                      "want_miss_deg",
+                                      "in_range",
+                                      "self_contacts",
+                                      "joint_limit_excess_deg",
+                                      "finger_flex_deg",
+                                      "target_reach",
+                                      "x",
+                                      "y",
+                                      "z"});
     std::vector<double> solve_ns;
     std::vector<std::string> kinds;
     for (int trial = 0; trial < config.trials; ++trial) {
       // primitives in turn, both arms in turn, every kFarEvery-th far
       const size_t k = trial % refs.size();
       const PrimitiveRef& ref = refs[k];
-      const ik::Arm arm = (trial / refs.size()) % 2 == 0 ? ik::Arm::kRight
-                                                         : ik::Arm::kLeft;
+      const ik::Arm arm =
+          (trial / refs.size()) % 2 == 0 ? ik::Arm::kRight : ik::Arm::kLeft;
       const bool far = trial % kFarEvery == kFarEvery - 1;
       const TrialSetup setup = DrawSetup(tw, ref, arm, far, &random);
       const TrialOutcome o = RunTrial(&tw, setup, method, sink);
       const ArmMeasure& m = o.measure;
-      table->AddRow(
-          {trial, ref.object->Name(), ref.index,
-           ik::PrimitiveTypeName(ref.type), ArmName(arm), far ? 1 : 0,
-           o.reachable ? 1 : 0, o.grabbed ? 1 : 0, o.time_to_grab_ms,
-           m.valid ? m.palm_err_mm : std::nan(""),
-           m.valid ? m.wrist_err_mm : std::nan(""),
-           m.valid ? m.axis_err_deg : std::nan(""), m.wrist_ext_deg,
-           m.wrist_ulnar_deg, m.comfort_dev_deg, m.want_ext_deg,
-           m.want_ulnar_deg, m.want_twist_deg, o.self_contacts,
-           o.limit_excess_deg, o.finger_flex_deg, o.target_reach,
-           setup.p_WP.x, setup.p_WP.y, setup.p_WP.z});
+      table->AddRow({trial,
+                     ref.object->Name(),
+                     ref.index,
+                     ik::PrimitiveTypeName(ref.type),
+                     ArmName(arm),
+                     far ? 1 : 0,
+                     o.reachable ? 1 : 0,
+                     o.grabbed ? 1 : 0,
+                     o.time_to_grab_ms,
+                     m.valid ? m.palm_err_mm : std::nan(""),
+                     m.valid ? m.wrist_err_mm : std::nan(""),
+                     m.valid ? m.axis_err_deg : std::nan(""),
+                     m.wrist_ext_deg,
+                     m.wrist_ulnar_deg,
+                     m.comfort_dev_deg,
+                     m.want_ext_deg,
+                     m.want_ulnar_deg,
+                     m.want_twist_deg,
+                     m.want_miss_deg,
+                     m.want_miss_deg <= kJointLimitSlackDeg ? 1 : 0,
+                     o.self_contacts,
+                     o.limit_excess_deg,
+                     o.finger_flex_deg,
+                     o.target_reach,
+                     setup.p_WP.x,
+                     setup.p_WP.y,
+                     setup.p_WP.z});
       if (o.grabbed) solve_ns.push_back(o.solve_ns);
       kinds.push_back(ik::PrimitiveTypeName(ref.type));
       sink->ReportProgress(trial + 1, config.trials);
@@ -290,9 +345,17 @@ class ReachExperiment final : public Experiment {
     sink->SetConfig("grab_duration_s", kDuration_s);
     sink->SetConfig("far_share", 1.0 / kFarEvery);
     SetReachMetrics(*table, kinds, solve_ns, sink);
-    sink->AddPlot({"palm_err", "palm error (reachable, grabbed)", "", "",
-                   {"palm_err_mm"}, PlotKind::kCdf});
-    sink->AddPlot({"axis_err", "hand axes error", "", "", {"axis_err_deg"},
+    sink->AddPlot({"palm_err",
+                   "palm error (reachable, grabbed)",
+                   "",
+                   "",
+                   {"palm_err_mm"},
+                   PlotKind::kCdf});
+    sink->AddPlot({"axis_err",
+                   "hand axes error",
+                   "",
+                   "",
+                   {"axis_err_deg"},
                    PlotKind::kCdf});
   }
 };

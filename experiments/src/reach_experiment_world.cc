@@ -6,6 +6,7 @@
 
 #include "ik_experiments.h"
 #include "objik/ik/arm_ik.h"
+#include "objik/ik/grasp_choice.h"
 #include "objik/sim/mj_math.h"
 
 namespace objik::exp {
@@ -19,8 +20,7 @@ constexpr double kParkX = -3.0;
 double AngleDeg(const ik::Vec3& a, const ik::Vec3& b) {
   const double la = glm::length(a), lb = glm::length(b);
   if (!(la > 0) || !(lb > 0)) return std::nan("");
-  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) *
-         kRadToDeg;
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)) * kRadToDeg;
 }
 
 bool Finite(const ik::Vec3& v) {
@@ -50,8 +50,7 @@ TrialWorld::TrialWorld(const RunConfig& config)
   for (ik::Arm arm : {ik::Arm::kRight, ik::Arm::kLeft}) {
     const int i = ik::ArmIndex(arm);
     rigs_[i] = ik::BuildArmOutputRig(character(), skeleton_, arm);
-    rest_shoulder_[i] =
-        character().BonePosition(skeleton_.arms[i].upper_arm);
+    rest_shoulder_[i] = character().BonePosition(skeleton_.arms[i].upper_arm);
     // the arm: the upper arm's body and every body below it
     const int upper = character().BodyOf(skeleton_.arms[i].upper_arm);
     in_arm_[i].assign(m->nbody, false);
@@ -70,8 +69,7 @@ TrialWorld::TrialWorld(const RunConfig& config)
 
 TrialWorld::~TrialWorld() { world_->stepper().SetIkUpdate(nullptr); }
 
-const ScenePose& TrialWorld::scene_pose(
-    const sim::MujocoObject* object) const {
+const ScenePose& TrialWorld::scene_pose(const sim::MujocoObject* object) const {
   const auto& objects = world_->objects();
   for (size_t i = 0; i < objects.size(); ++i) {
     if (objects[i].get() == object) return scene_poses_[i];
@@ -125,8 +123,7 @@ void TrialWorld::ResetTrial(const sim::MujocoObject* keep,
   framework_ = std::make_unique<ik::Framework>();
   framework_->SetIkMethod(method_);
   framework_->SetRecomputePolicy(policy);
-  world_->stepper().SetIkUpdate(
-      [this](double dt) { framework_->Update(dt); });
+  world_->stepper().SetIkUpdate([this](double dt) { framework_->Update(dt); });
   // everything but the trial object waits far behind the character
   int parked = 0;
   for (const auto& object : world_->objects()) {
@@ -181,8 +178,7 @@ void TrialWorld::Place(sim::MujocoObject* object, const ik::Vec3& p_WO,
                        (sim::ToVec3(d->xpos + 3 * b) - p_WP - R_WP * p_PB);
   const ik::Quat R_new = glm::normalize(R_WO) * glm::conjugate(R_J);
   const ik::Quat R_PB_new = glm::normalize(glm::conjugate(R_WP) * R_new);
-  const ik::Vec3 p_PB_new =
-      glm::conjugate(R_WP) * (p_WO - R_new * p_J - p_WP);
+  const ik::Vec3 p_PB_new = glm::conjugate(R_WP) * (p_WO - R_new * p_J - p_WP);
   sim::FromVec3(p_PB_new, m->body_pos + 3 * b);
   sim::FromQuat(R_PB_new, m->body_quat + 4 * b);
   scene.InvalidatePoses();
@@ -214,6 +210,12 @@ ArmMeasure TrialWorld::Measure(int id, ik::Arm arm) const {
     out.want_ext_deg = want.ext_deg;
     out.want_ulnar_deg = want.ulnar_deg;
     out.want_twist_deg = want.twist_deg;
+    const ik::ArmOutputRig& output = rig(arm);
+    out.want_miss_deg =
+        output.wrist.ok
+            ? ik::WristMissDeg(output, glm::conjugate(pose.R_WF) * pose.R_WH,
+                               want.twist_deg)
+            : ik::WristRangeExcessDeg(want, ik::WristRanges());
     out.valid = true;
     out.p_W_palm = c.p_W_palm;
     out.p_WC = c.p_WC;
@@ -261,8 +263,8 @@ double TrialWorld::WorstJointLimitDeg() const {
     if (m->jnt_type[j] != mjJNT_HINGE || !m->jnt_limited[j]) continue;
     if (!in_character_[m->jnt_bodyid[j]]) continue;
     const double q = d->qpos[m->jnt_qposadr[j]];
-    const double excess = std::max(m->jnt_range[2 * j] - q,
-                                   q - m->jnt_range[2 * j + 1]);
+    const double excess =
+        std::max(m->jnt_range[2 * j] - q, q - m->jnt_range[2 * j + 1]);
     worst = std::max(worst, excess * kRadToDeg);
   }
   return worst;

@@ -1,19 +1,17 @@
 // GraspJob: validation, the primitive dispatch and the wrist rule (SPEC §4).
 #include "objik/ik/grasp.h"
 
-#include "validate_util.h"
-
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
 #include "grasp_internal.h"
+#include "validate_util.h"
 
 namespace objik::ik {
 namespace {
 
 using grasp_internal::GraspFrame;
-
 
 using internal::IsFinite;
 using internal::IsUnit;
@@ -68,6 +66,17 @@ Vec3 HandThumbAxis(Arm arm, const Vec3& hand_long, const Vec3& hand_back) {
                            : glm::cross(hand_back, hand_long);
 }
 
+int GraspVariantCount(const GraspJob& job) {
+  switch (job.primitive.type) {
+    case PrimitiveType::kCylinder:
+      return kCylinderTiltSides * static_cast<int>(kCylinderPivotDrops.size());
+    case PrimitiveType::kBox:
+      return grasp_internal::BoxIsOneHand(job) ? kBoxOneHandVariants : 1;
+    default:
+      return 1;
+  }
+}
+
 bool GraspJob::Validate() const {
   if (arm != Arm::kRight && arm != Arm::kLeft) return false;
   if (!IsFinite(p_WO) || !IsFinite(primitive.p_OP) || !IsFinite(p_WS)) {
@@ -82,6 +91,7 @@ bool GraspJob::Validate() const {
     return false;
   }
   if (!SizesValid(primitive)) return false;
+  if (variant < 0 || variant >= GraspVariantCount(*this)) return false;
   if (primitive.type == PrimitiveType::kButton && !IndexValid(index)) {
     return false;
   }

@@ -1,5 +1,6 @@
 // The box primitive (SPEC §4 rule 3): one hand around the shortest edge, or
 // flat hands on the face pair along the body x axis.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -44,9 +45,16 @@ Vec3 NearFace(const GraspJob& job, const GraspFrame& frame, const BoxAxes& box,
 // One hand: palm on the face ⟂ the middle edge (it spans the longest and the
 // shortest edge), long axis along the longest edge, the thumb along the
 // shortest one; then flexion and ulnar abduction.
+// The alternatives (GraspJob::variant, kBoxOneHandVariants): bit 0 = along
+// the middle edge instead of the longest (the palm then on the face ⟂ the
+// longest), bit 1 = the long axis flipped (the grip from the other side).
 void OneHand(const GraspJob& job, const GraspFrame& frame, const BoxAxes& box,
              const std::array<int, 3>& order, GraspResult* out) {
-  const int longest = order[0], middle = order[1], shortest = order[2];
+  const bool along_middle = (job.variant & 1) != 0;
+  const bool flipped = (job.variant & 2) != 0;
+  const int longest = along_middle ? order[1] : order[0];
+  const int middle = along_middle ? order[0] : order[1];
+  const int shortest = order[2];
   Vec3 back;
   out->p_WC = NearFace(job, frame, box, middle, &back);
 
@@ -55,7 +63,8 @@ void OneHand(const GraspJob& job, const GraspFrame& frame, const BoxAxes& box,
   // placements, SPEC §4)
   const Vec3 reach = UnitOr(out->p_WC - job.p_WS, job.axes.forward);
   const Vec3& edge = box.axis[longest];
-  const Vec3 hand_long = AwaySign(edge, job, reach, frame) * edge;
+  const Vec3 hand_long =
+      (flipped ? -1 : 1) * AwaySign(edge, job, reach, frame) * edge;
   const Vec3 thumb = HandThumbAxis(job.arm, hand_long, back);
 
   // 40° flexion (fingers toward the palm) about the thumb axis ...
@@ -109,6 +118,12 @@ void FlatHand(const GraspJob& job, const GraspFrame& frame, const BoxAxes& box,
 
 }  // namespace
 
+bool BoxIsOneHand(const GraspJob& job) {
+  const auto& size = job.primitive.size;
+  const double shortest_edge = 2 * std::min({size[0], size[1], size[2]});
+  return shortest_edge <= kHandSpanFactor * job.hand_len;
+}
+
 void BoxGrasp(const GraspJob& job, const GraspFrame& frame, GraspResult* out) {
   BoxAxes box;
   box.axis = {frame.x, frame.y, frame.z};
@@ -116,8 +131,7 @@ void BoxGrasp(const GraspJob& job, const GraspFrame& frame, GraspResult* out) {
               job.primitive.size[2]};
   const std::array<int, 3> order = ByLength(box);
   // hand span decides: one hand around the shortest edge, or flat hands
-  const double shortest_edge = 2 * box.half[order[2]];
-  if (shortest_edge <= kHandSpanFactor * job.hand_len) {
+  if (BoxIsOneHand(job)) {
     OneHand(job, frame, box, order, out);
   } else {
     FlatHand(job, frame, box, out);

@@ -83,6 +83,8 @@ void CylinderGrasp(const GraspJob& job, const GraspFrame& frame,
 void SphereGrasp(const GraspJob& job, const GraspFrame& frame,
                  GraspResult* out);
 void BoxGrasp(const GraspJob& job, const GraspFrame& frame, GraspResult* out);
+// True when the box fits one hand (shortest edge <= the hand span, SPEC §4).
+bool BoxIsOneHand(const GraspJob& job);
 void EdgeGrasp(const GraspJob& job, const GraspFrame& frame, GraspResult* out);
 void ButtonGrasp(const GraspJob& job, const GraspFrame& frame,
                  GraspResult* out);

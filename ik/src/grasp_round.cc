@@ -30,10 +30,14 @@ void CylinderGrasp(const GraspJob& job, const GraspFrame& frame,
   const Vec3& axis = frame.z;
   const double radius = job.primitive.size[0];
 
+  // the alternative (GraspJob::variant): the tilt's side and the pivot drop
+  const int tilt_side = job.variant % kCylinderTiltSides;
+  const double drop = kCylinderPivotDrops[job.variant / kCylinderTiltSides];
+
   // pivot: half way to the elbow along the sideways arm, and down
   const Vec3 pivot = job.p_WS +
                      kCylinderPivotOutFactor * job.upper_len * frame.outward -
-                     kCylinderPivotDownFactor * job.upper_len * job.axes.up;
+                     drop * job.upper_len * job.axes.up;
   // long axis: projected pivot → centre, in the plane ⟂ the axis
   const Vec3 projected = pivot - glm::dot(pivot - centre, axis) * axis;
   Vec3 hand_long = UnitOr(centre - projected, Vec3(0.0));
@@ -52,9 +56,11 @@ void CylinderGrasp(const GraspJob& job, const GraspFrame& frame,
   // index knuckle to the hypothenar near the wrist, so with the cylinder
   // upright the fingers point slightly down (thesis §5.3 gives the angle,
   // not the side; this side keeps the wrist near its functional ulnar
-  // position instead of pushing it into radial deviation)
-  out->hand_long_W = Turn(hand_long, -thumb, kCylinderTiltDeg);
-  out->hand_thumb_W = Turn(thumb, hand_long, kCylinderTiltDeg);
+  // position instead of pushing it into radial deviation; the other side
+  // is the alternative grip of tilt_side 1)
+  const double toward = tilt_side == 0 ? -1 : 1;
+  out->hand_long_W = Turn(hand_long, toward * thumb, kCylinderTiltDeg);
+  out->hand_thumb_W = Turn(thumb, -toward * hand_long, kCylinderTiltDeg);
   out->hand_back_W = back;
   out->pose = GripPoseType::kCylinder;
   out->size_m = 2 * radius;

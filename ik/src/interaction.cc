@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "objik/ik/grasp_choice.h"
 #include "objik/ik/grip_pose.h"
 #include "objik/ik/rotation.h"
 
@@ -136,6 +137,27 @@ bool Sense(const Interaction& in, const ArmSolver& s, Sensed* out,
   return true;
 }
 
+namespace {
+
+// The arm IK job of one arm for the current pose (target and hand axes
+// left to the caller).
+ArmIkJob ArmJob(const Context& ctx, const Interaction& in, const Sensed& st,
+                const ArmSolver& s) {
+  const Character& c = *in.ch->character;
+  const ArmBones& b = s.rig->bones;
+  ArmIkJob job;
+  job.arm = s.arm;
+  job.axes = st.axes;
+  job.p_WS = st.p_WS;
+  job.rig = b.rig;
+  job.method = ctx.method;
+  job.start = {c.BoneRotation(b.upper_arm), c.BoneRotation(b.forearm),
+               c.BoneRotation(b.hand)};
+  return job;
+}
+
+}  // namespace
+
 bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s) {
   const ArmRig& rig = s->rig->bones.rig;
   GraspJob job;
@@ -149,6 +171,19 @@ bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s) {
   job.hand_len = rig.hand_len;
   job.hand_thickness = rig.hand_thickness;
   job.direction = s->direction;
+  if (s->grip_variant < 0) {
+    // choose among the alternative grips the one the arm can take
+    GripChoiceJob choice;
+    choice.grasp = job;
+    choice.arm = ArmJob(Context(), in, st, *s);
+    if (s->rig->use_wrist_hinges) choice.output = s->rig;
+    const GripChoiceResult chosen = choice.Run();
+    if (chosen.status != IkStatus::kOk) return false;
+    s->grip_variant = chosen.variant;
+    s->grasp = chosen.grasp;
+    return true;
+  }
+  job.variant = s->grip_variant;
   const GraspResult g = job.Run();
   if (g.status != IkStatus::kOk) return false;
   s->grasp = g;
@@ -158,19 +193,10 @@ bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s) {
 ArmIkResult SolveArm(const Context& ctx, const Interaction& in,
                      const Sensed& st, const ArmSolver& s, const Vec3& p_WT,
                      const Vec3& long_W, const Vec3& back_W) {
-  const Character& c = *in.ch->character;
-  const ArmBones& b = s.rig->bones;
-  ArmIkJob job;
-  job.arm = s.arm;
-  job.axes = st.axes;
-  job.p_WS = st.p_WS;
+  ArmIkJob job = ArmJob(ctx, in, st, s);
   job.p_WT = p_WT;
   job.hand_long_W = long_W;
   job.hand_back_W = back_W;
-  job.rig = b.rig;
-  job.method = ctx.method;
-  job.start = {c.BoneRotation(b.upper_arm), c.BoneRotation(b.forearm),
-               c.BoneRotation(b.hand)};
   return job.Run();
 }
 
@@ -252,6 +278,7 @@ ReachKeys GrabKeys(const Context& ctx, const Interaction& in, const Sensed& st,
 
 bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
               ArmSolver* s, bool start) {
+  if (start) s->grip_variant = -1;  // a new GRAB chooses its grip anew
   if (!SolveGrasp(*in, st, s)) {
     in->last_error = "grasp of primitive " + std::to_string(s->primitive) +
                      " failed (primitive at the shoulder or bad input)";

@@ -43,6 +43,8 @@ struct ArmSolver {
   Arm arm = Arm::kRight;
   int primitive = 0;
   int direction = 0;
+  int grip_variant = -1;  // GraspJob::variant chosen at the GRAB's start
+                          // (GripChoiceJob); -1 = choose on the next solve
   const ArmOutputRig* rig = nullptr;
   GraspResult grasp;           // latest, world
   Glue glue;                   // contact frame in the object frame
@@ -105,7 +107,8 @@ ContactInfo ContactNow(const Interaction& in, const ArmSolver& s);
 // Reads the state; false (with *why) for non-finite values.
 bool Sense(const Interaction& in, const ArmSolver& s, Sensed* out,
            std::string* why);
-// Computes the grasp of the solver's primitive; false on failure.
+// Computes the grasp of the solver's primitive; false on failure. With
+// s->grip_variant < 0 the grip is chosen first (GripChoiceJob) and kept.
 bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s);
 // Solves the arm for a wrist target with the grasp's hand axes.
 ArmIkResult SolveArm(const Context& ctx, const Interaction& in,

@@ -64,6 +64,7 @@ std::vector<GraspJob> RandomJobs(int count) {
     if (i % 10 == 7) size = {0.2, 0.35, 0.25};  // large (flat) boxes
     GraspJob job = MakeJob(type, p, R, size, i % 2 ? Arm::kLeft : Arm::kRight);
     job.direction = (i / 5) % 3 - 1;
+    job.variant = (i / 5) % GraspVariantCount(job);  // every alternative grip
     if (job.Validate()) jobs.push_back(job);  // e.g. no shoulder inside
   }
   return jobs;
@@ -183,6 +184,12 @@ TEST(GraspJob, ValidateRefusesDegenerateInputs) {
   refused(j, "zero box extent");
   j = MakeJob(PrimitiveType::kEdge, {0.4, -0.2, 1.2}, id, {0, 0, 0});
   refused(j, "zero-length edge");
+  j = good;
+  j.variant = 1;  // a sphere has one grip only
+  refused(j, "variant out of range");
+  j = good;
+  j.variant = -1;
+  refused(j, "negative variant");
   j = good;
   j.p_WO.x = nan;
   refused(j, "NaN position");

@@ -96,15 +96,38 @@ struct GraspJob {
   // through the back of the hand. Ignored by the other primitives.
   int direction = 0;
   IndexFinger index;  // button only
+  // Which of the alternative grips the SPEC §4 rules leave open
+  // (GraspVariantCount): 0 = the rule's usual grip (the thesis's default),
+  // in [0, GraspVariantCount(*this)). GripChoiceJob picks one the arm can
+  // take (grasp_choice.h).
+  int variant = 0;
 
   // True when every input is finite, the quaternions unit, the body axes
   // unit and orthogonal, the lengths positive, the primitive's sizes > 0,
-  // the primitive not at the shoulder (kMinShoulderDistance_m) and the
-  // shoulder not inside the primitive.
+  // the primitive not at the shoulder (kMinShoulderDistance_m), the
+  // shoulder not inside the primitive and `variant` in range.
   bool Validate() const;
   // Never throws, never allocates. kInvalidInput when Validate() fails.
   GraspResult Run() const;
 };
+
+// Cylinder alternatives (thesis §5.3.1 gives the 15° tilt's angle, not its
+// side, and moves the pivot "downward" by no stated amount): the tilt toward
+// the little finger or the thumb, times these pivot drops (× upper arm; the
+// first is the usual one).
+inline constexpr int kCylinderTiltSides = 2;
+inline constexpr std::array<double, 3> kCylinderPivotDrops{
+    kCylinderPivotDownFactor, 0.0, 2 * kCylinderPivotDownFactor};
+
+// Box one-hand alternatives (thesis §5.3.3: "in most cases" along the
+// longest edge, and "whether the hand grips from above or from below" —
+// usually thumb up): the long axis along the longest or the middle edge,
+// pointing away from the body or flipped (the grip from the other side).
+inline constexpr int kBoxOneHandVariants = 4;
+
+// How many alternative grips the SPEC §4 rules allow for this job's
+// primitive (1 when they leave no freedom: sphere, edge, button, flat box).
+int GraspVariantCount(const GraspJob& job);
 
 // The thumb (radial) axis of a hand with these long and back axes: right
 // hand back × long, left hand long × back (mirror images).

@@ -1,0 +1,73 @@
+// The choice among a primitive's alternative grips (SPEC §4 leaves some
+// freedom, GraspVariantCount): each is scored by the analytic arm IK's
+// wrist angles (SPEC §6) against the wrist's joint ranges, then against
+// the functional hand position, and the first the arm can take is kept.
+#ifndef OBJIK_IK_GRASP_CHOICE_H_
+#define OBJIK_IK_GRASP_CHOICE_H_
+
+#include "objik/ik/arm_ik.h"
+#include "objik/ik/arm_output.h"
+#include "objik/ik/grasp.h"
+
+namespace objik::ik {
+
+// The wrist's joint ranges in the arm IK's wrist angles (WristAngles) [deg].
+// Defaults: the human ranges (SPEC §6 step 5) as scenes/humanoid_body.xml
+// models them (flexion 80°, extension 70°, radial 20°, ulnar 35°, forearm
+// pronation / supination 85°).
+struct WristRanges {
+  double ext_min_deg = -80, ext_max_deg = 70;      // flexion (−) .. extension
+  double ulnar_min_deg = -20, ulnar_max_deg = 35;  // radial (−) .. ulnar
+  double twist_min_deg = -85, twist_max_deg = 85;  // about the forearm
+};
+
+// How far wrist angles lie outside `ranges`: the sum over the three angles
+// of the degrees beyond their range (0 = within every range).
+double WristRangeExcessDeg(const WristAngles& angles,
+                           const WristRanges& ranges);
+// The same for the wrist angles of an arm IK result.
+double WristRangeExcessDeg(const ArmIkResult& ik, const WristRanges& ranges);
+
+// How far [deg] the hand misses the rotation R_FH (relative to the forearm)
+// when the character's wrist hinges (rig.wrist, SplitWrist) turn it as close
+// as their limits allow: 0 when they take it exactly. `near_twist_deg` is
+// the arm IK's twist (as OutputTwistDeg passes it). NaN when the character
+// does not describe its wrist hinges (rig.wrist.ok false).
+double WristMissDeg(const ArmOutputRig& rig, const Quat& R_FH,
+                    double near_twist_deg);
+
+// Result of GripChoiceJob::Run.
+struct GripChoiceResult {
+  IkStatus status = IkStatus::kInvalidInput;
+  int variant = 0;        // the chosen GraspJob::variant
+  int tried = 0;          // variants solved (1 when the usual grip fits)
+  GraspResult grasp;      // the chosen grip
+  ArmIkResult ik;         // the analytic solve for it
+  double excess_deg = 0;  // the chosen grip's score: WristMissDeg with the
+                          // wrist's hinges, else WristRangeExcessDeg
+};
+
+// Chooses the grip of one arm on one primitive (SPEC §4, §6): the usual
+// grip (variant 0) when the arm reaches it with the wrist within its
+// ranges; else, of all variants, the one reached, then least beyond the
+// ranges, then nearest the functional hand position (ties: lower variant).
+// "Within the ranges": with `output` describing the wrist's hinges
+// (output->wrist.ok), the hinges take the hand's rotation exactly within
+// their limits (WristMissDeg, the miss is the score); else the arm IK's
+// wrist angles lie within `ranges` (WristRangeExcessDeg).
+struct GripChoiceJob {
+  GraspJob grasp;  // the primitive and body; `variant` is ignored
+  ArmIkJob arm;    // rig, axes, shoulder, arm; target and hand axes ignored;
+                   // always solved analytically
+  WristRanges ranges;
+  const ArmOutputRig* output = nullptr;  // optional: the arm's wrist hinges
+
+  // True when grasp and arm validate (with the usual grip's target).
+  bool Validate() const;
+  // Never throws, never allocates. kInvalidInput when Validate() fails.
+  GripChoiceResult Run() const;
+};
+
+}  // namespace objik::ik
+
+#endif  // OBJIK_IK_GRASP_CHOICE_H_

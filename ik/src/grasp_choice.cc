@@ -1,0 +1,139 @@
+// GripChoiceJob: the alternative grips scored by the analytic arm IK's
+// wrist angles (SPEC §4, §6).
+#include "objik/ik/grasp_choice.h"
+
+#include <algorithm>
+#include <cmath>
+#include <glm/gtc/quaternion.hpp>
+
+#include "swivel.h"
+
+namespace objik::ik {
+namespace {
+
+constexpr double kDegToRad = M_PI / 180.0;
+// Two choices' scores compare within this [deg] (rounding, not a choice).
+constexpr double kScoreTieDeg = 1e-6;
+
+// Degrees by which `deg` lies outside [lo, hi].
+double Beyond(double deg, double lo, double hi) {
+  return deg < lo ? lo - deg : (deg > hi ? deg - hi : 0);
+}
+
+// How far the grip of a solve lies beyond what the wrist takes [deg].
+double Score(const GripChoiceJob& job, const ArmIkResult& ik) {
+  if (job.output == nullptr || !job.output->wrist.ok) {
+    return WristRangeExcessDeg(ik, job.ranges);
+  }
+  const Quat R_FH = glm::conjugate(ik.pose.R_WF) * ik.pose.R_WH;
+  return WristMissDeg(*job.output, R_FH, ik.wrist_twist_deg);
+}
+
+// One scored alternative.
+struct Candidate {
+  GraspResult grasp;
+  ArmIkResult ik;
+  double excess_deg = 0;
+  double comfort_deg = 0;  // distance to the functional hand position
+};
+
+// The grip of `variant` and its analytic arm solve; false when either
+// refuses its input.
+bool Solve(const GripChoiceJob& job, int variant, Candidate* out) {
+  GraspJob grasp = job.grasp;
+  grasp.variant = variant;
+  out->grasp = grasp.Run();
+  if (out->grasp.status != IkStatus::kOk) return false;
+  ArmIkJob arm = job.arm;
+  arm.method = IkMethod::kAnalytic;
+  arm.p_WT = out->grasp.p_WT;
+  arm.hand_long_W = out->grasp.hand_long_W;
+  arm.hand_back_W = out->grasp.hand_back_W;
+  out->ik = arm.Run();
+  if (out->ik.status != IkStatus::kOk) return false;
+  out->excess_deg = Score(job, out->ik);
+  out->comfort_deg =
+      std::hypot(out->ik.wrist_ext_deg - internal::kFunctionalExtDeg,
+                 out->ik.wrist_ulnar_deg - internal::kFunctionalUlnarDeg);
+  return true;
+}
+
+// True when `a` is the better choice: reached, then less beyond the ranges,
+// then nearer the functional hand position.
+bool Better(const Candidate& a, const Candidate& b) {
+  if (a.ik.reached != b.ik.reached) return a.ik.reached;
+  if (std::abs(a.excess_deg - b.excess_deg) > kScoreTieDeg) {
+    return a.excess_deg < b.excess_deg;
+  }
+  return a.comfort_deg < b.comfort_deg - kScoreTieDeg;
+}
+
+}  // namespace
+
+double WristRangeExcessDeg(const WristAngles& a, const WristRanges& r) {
+  return Beyond(a.ext_deg, r.ext_min_deg, r.ext_max_deg) +
+         Beyond(a.ulnar_deg, r.ulnar_min_deg, r.ulnar_max_deg) +
+         Beyond(a.twist_deg, r.twist_min_deg, r.twist_max_deg);
+}
+
+double WristRangeExcessDeg(const ArmIkResult& ik, const WristRanges& r) {
+  return WristRangeExcessDeg(
+      WristAngles{ik.wrist_ext_deg, ik.wrist_ulnar_deg, ik.wrist_twist_deg}, r);
+}
+
+double WristMissDeg(const ArmOutputRig& rig, const Quat& R_FH,
+                    double near_twist_deg) {
+  const WristHinges& w = rig.wrist;
+  if (!w.ok) return std::nan("");
+  const Quat R = glm::normalize(R_FH);
+  const WristSplit split = SplitWrist(rig, R, near_twist_deg * kDegToRad);
+  if (split.exact) return 0;
+  // the rotation the hinges turn the hand to, against the one wanted
+  const Quat fit = w.R_FZ * glm::angleAxis(split.twist_rad, w.twist_Z) *
+                   glm::angleAxis(split.first_rad, w.first_Z) *
+                   glm::angleAxis(split.second_rad, w.second_1);
+  const double c = std::min(1.0, std::abs(glm::dot(glm::normalize(fit), R)));
+  return 2 * std::acos(c) / kDegToRad;
+}
+
+bool GripChoiceJob::Validate() const {
+  GraspJob usual = grasp;
+  usual.variant = 0;
+  if (!usual.Validate()) return false;
+  const GraspResult g = usual.Run();
+  ArmIkJob job = arm;
+  job.method = IkMethod::kAnalytic;
+  job.p_WT = g.p_WT;
+  job.hand_long_W = g.hand_long_W;
+  job.hand_back_W = g.hand_back_W;
+  return job.Validate();
+}
+
+GripChoiceResult GripChoiceJob::Run() const {
+  GripChoiceResult result;
+  // the usual grip first: kept when the arm takes it within the ranges
+  Candidate best;
+  if (!Solve(*this, 0, &best)) return result;
+  result.tried = 1;
+  int best_variant = 0;
+  if (!(best.ik.reached && best.excess_deg == 0)) {
+    const int count = GraspVariantCount(grasp);
+    for (int v = 1; v < count; ++v) {
+      Candidate c;
+      if (!Solve(*this, v, &c)) continue;
+      ++result.tried;
+      if (Better(c, best)) {
+        best = c;
+        best_variant = v;
+      }
+    }
+  }
+  result.status = IkStatus::kOk;
+  result.variant = best_variant;
+  result.grasp = best.grasp;
+  result.ik = best.ik;
+  result.excess_deg = best.excess_deg;
+  return result;
+}
+
+}  // namespace objik::ik
