@@ -285,6 +285,29 @@ WristSplit SplitWrist(const ArmOutputRig& rig, const Quat& R_FH,
   return split;
 }
 
+double WristLimitExcessRad(const ArmOutputRig& rig, const Quat& R_FH,
+                           double near_twist_rad) {
+  const WristHinges& w = rig.wrist;
+  if (!w.ok) return std::nan("");
+  // the two closed-form splits of SplitWrist, without the constrained fit
+  const Quat M = glm::normalize(glm::conjugate(w.R_FZ) * R_FH);
+  const Vec3& a = w.twist_Z;
+  const Vec3& b = w.first_Z;
+  const Vec3& c = w.second_1;
+  const double ab_bc = glm::dot(a, b) * glm::dot(b, c);
+  const double P = glm::dot(a, c) - ab_bc;
+  const double Q = glm::dot(a, glm::cross(b, c));
+  const double amp = std::hypot(P, Q);
+  if (amp < 1e-12) return std::nan("");
+  const double phi = std::atan2(Q, P);
+  const double ratio = (glm::dot(a, M * c) - ab_bc) / amp;
+  const double delta = std::acos(std::clamp(ratio, -1.0, 1.0));
+  const Candidate one = SolveFor(w, M, phi + delta, near_twist_rad);
+  const Candidate two = SolveFor(w, M, phi - delta, near_twist_rad);
+  return std::min(one.excess_rad + one.residual_rad,
+                  two.excess_rad + two.residual_rad);
+}
+
 double OutputTwistDeg(const ArmOutputRig& rig, const ArmPose& pose,
                       double ik_twist_deg) {
   if (!rig.wrist.ok || !rig.use_wrist_hinges) return ik_twist_deg;

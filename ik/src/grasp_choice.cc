@@ -12,6 +12,8 @@ namespace objik::ik {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
+// A split this close to the limits is exact [rad] (as SplitWrist's).
+constexpr double kExactRad = 1e-7;
 // Two choices' scores compare within this [deg] (rounding, not a choice).
 constexpr double kScoreTieDeg = 1e-6;
 
@@ -26,7 +28,11 @@ double Score(const GripChoiceJob& job, const ArmIkResult& ik) {
     return WristRangeExcessDeg(ik, job.ranges);
   }
   const Quat R_FH = glm::conjugate(ik.pose.R_WF) * ik.pose.R_WH;
-  return WristMissDeg(*job.output, R_FH, ik.wrist_twist_deg);
+  const double excess_rad =
+      WristLimitExcessRad(*job.output, R_FH, ik.wrist_twist_deg * kDegToRad);
+  if (std::isnan(excess_rad)) return WristRangeExcessDeg(ik, job.ranges);
+  // a split within the limits to rounding counts as exact
+  return excess_rad < kExactRad ? 0 : excess_rad / kDegToRad;
 }
 
 // One scored alternative.
@@ -57,6 +63,9 @@ bool Solve(const GripChoiceJob& job, int variant, Candidate* out) {
                  out->ik.wrist_ulnar_deg - internal::kFunctionalUlnarDeg);
   return true;
 }
+
+// True when the arm reaches the candidate with the wrist within its ranges.
+bool Takes(const Candidate& c) { return c.ik.reached && c.excess_deg == 0; }
 
 // True when `a` is the better choice: reached, then less beyond the ranges,
 // then nearer the functional hand position.
@@ -111,21 +120,19 @@ bool GripChoiceJob::Validate() const {
 
 GripChoiceResult GripChoiceJob::Run() const {
   GripChoiceResult result;
-  // the usual grip first: kept when the arm takes it within the ranges
+  // the usual grip first, then the alternatives in order until one fits
   Candidate best;
   if (!Solve(*this, 0, &best)) return result;
   result.tried = 1;
   int best_variant = 0;
-  if (!(best.ik.reached && best.excess_deg == 0)) {
-    const int count = GraspVariantCount(grasp);
-    for (int v = 1; v < count; ++v) {
-      Candidate c;
-      if (!Solve(*this, v, &c)) continue;
-      ++result.tried;
-      if (Better(c, best)) {
-        best = c;
-        best_variant = v;
-      }
+  const int count = GraspVariantCount(grasp);
+  for (int v = 1; v < count && !Takes(best); ++v) {
+    Candidate c;
+    if (!Solve(*this, v, &c)) continue;
+    ++result.tried;
+    if (Better(c, best)) {
+      best = c;
+      best_variant = v;
     }
   }
   result.status = IkStatus::kOk;

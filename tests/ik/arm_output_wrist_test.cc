@@ -8,6 +8,7 @@
 
 #include "fake_character.h"
 #include "objik/ik/arm_output.h"
+#include "objik/ik/grasp_choice.h"
 #include "objik/ik/rotation.h"
 #include "objik/ik/skeleton.h"
 
@@ -128,6 +129,39 @@ TEST(ArmOutputWrist, BeyondTheLimitsTheBestFitWithinThem) {
   const double clamped =
       RotationAngle(w.Pose(30 * kDeg, 80 * kDeg, -20 * kDeg), R_FH);
   EXPECT_LT(fit, clamped - 1e-3);
+}
+
+// The cheap limit score (no fit) and the miss of the fit: both 0 for every
+// rotation the joints make within their limits; beyond them the score is
+// at most the exact angles' excess and the miss is the best fit's angle.
+TEST(ArmOutputWrist, LimitExcessAndMissAreZeroExactlyWithinTheLimits) {
+  WristRig w;
+  const ArmOutputRig out = BuildArmOutputRig(w.rig, w.sk, Arm::kRight);
+  ASSERT_TRUE(out.wrist.ok);
+  for (double tw : {-80.0, 0.0, 84.0}) {
+    for (double f : {-65.0, 0.0, 75.0}) {
+      for (double d : {-18.0, 33.0}) {
+        const Quat R_FH = w.Pose(tw * kDeg, f * kDeg, d * kDeg);
+        EXPECT_LT(WristLimitExcessRad(out, R_FH, tw * kDeg), 1e-7);
+        EXPECT_EQ(WristMissDeg(out, R_FH, tw), 0);
+      }
+    }
+  }
+  const Quat R_FH = w.Pose(30 * kDeg, 100 * kDeg, -30 * kDeg);
+  const double excess = WristLimitExcessRad(out, R_FH, 30 * kDeg);
+  EXPECT_GT(excess, 1 * kDeg);
+  EXPECT_LE(excess, 30 * kDeg + 1e-9);  // 20° of flexion + 10° of deviation
+  const WristSplit s = SplitWrist(out, R_FH, 30 * kDeg);
+  const double fit_deg =
+      RotationAngle(w.Pose(s.twist_rad, s.first_rad, s.second_rad), R_FH) /
+      kDeg;
+  EXPECT_NEAR(WristMissDeg(out, R_FH, 30), fit_deg, 1e-6);
+  // no described hinges: no score
+  WristRig silent(false);
+  const ArmOutputRig none =
+      BuildArmOutputRig(silent.rig, silent.sk, Arm::kRight);
+  EXPECT_TRUE(std::isnan(WristLimitExcessRad(none, R_FH, 0)));
+  EXPECT_TRUE(std::isnan(WristMissDeg(none, R_FH, 0)));
 }
 
 // With the split on, the hand slot sent is one the two hand hinges take

@@ -1,5 +1,5 @@
 // GripChoiceJob (SPEC §4, §6): the usual grip kept when the wrist takes it,
-// else the best alternative by the analytic IK's wrist angles.
+// else the first alternative it takes, else the one least beyond.
 #include "objik/ik/grasp_choice.h"
 
 #include <gtest/gtest.h>
@@ -94,20 +94,28 @@ TEST(GripChoiceJob, KeepsTheUsualGripWhenTheWristTakesIt) {
   EXPECT_GT(kept, 10);  // the case occurs
 }
 
-TEST(GripChoiceJob, OtherwiseTakesTheBestVariantByReachThenRangesThenComfort) {
-  int improved = 0;
+TEST(GripChoiceJob, ElseTakesTheFirstAlternativeThatFitsOrTheLeastBeyond) {
+  int improved = 0, none_fits = 0;
   for (const GripChoiceJob& job : RandomChoices(200)) {
     const GripChoiceResult r = job.Run();
     ASSERT_EQ(r.status, IkStatus::kOk);
     if (r.tried == 1) continue;
-    EXPECT_EQ(r.tried, GraspVariantCount(job.grasp));
-    // no variant is better than the chosen one
+    const bool fits = r.ik.reached && r.excess_deg == 0;
+    // every variant tried before the chosen one does not fit
+    EXPECT_EQ(r.tried, fits ? r.variant + 1 : GraspVariantCount(job.grasp));
     for (int v = 0; v < r.tried; ++v) {
       GraspResult g;
       const ArmIkResult ik = SolveVariant(job, v, &g);
-      if (r.ik.reached && !ik.reached) continue;
+      const double excess = WristRangeExcessDeg(ik, job.ranges);
+      if (v < r.variant || !fits) {
+        EXPECT_FALSE(ik.reached && excess == 0) << v;
+      }
+      if (fits) continue;
+      // none fits: the chosen one is reached if any is, and least beyond
       EXPECT_FALSE(ik.reached && !r.ik.reached) << v;
-      EXPECT_GE(WristRangeExcessDeg(ik, job.ranges), r.excess_deg - 1e-6) << v;
+      if (ik.reached == r.ik.reached) {
+        EXPECT_GE(excess, r.excess_deg - 1e-6) << v;
+      }
     }
     // the chosen grip is the variant's grip and solve
     GraspResult g;
@@ -115,14 +123,10 @@ TEST(GripChoiceJob, OtherwiseTakesTheBestVariantByReachThenRangesThenComfort) {
     EXPECT_EQ(glm::length(r.grasp.p_WT - g.p_WT), 0);
     EXPECT_EQ(r.ik.wrist_ext_deg, ik.wrist_ext_deg);
     EXPECT_DOUBLE_EQ(r.excess_deg, WristRangeExcessDeg(ik, job.ranges));
-    GraspResult usual;
-    const ArmIkResult ik0 = SolveVariant(job, 0, &usual);
-    if (r.ik.reached && r.excess_deg == 0 &&
-        WristRangeExcessDeg(ik0, job.ranges) > 0) {
-      ++improved;
-    }
+    ++(fits ? improved : none_fits);
   }
   EXPECT_GT(improved, 10);  // the alternatives do bring wrists into range
+  EXPECT_GT(none_fits, 0);  // and the fallback is exercised
 }
 
 TEST(GripChoiceJob, ChoosesTheSameGripForMirroredArms) {

@@ -116,6 +116,14 @@ ArmOutputRig BuildArmOutputRig(const Character& character,
 WristSplit SplitWrist(const ArmOutputRig& rig, const Quat& R_FH,
                       double near_twist_rad);
 
+// How far [rad] R_FH lies beyond the wrist's hinge limits (rig.wrist): of
+// SplitWrist's two closed-form splits the smaller sum of the angles beyond
+// their limits plus the split's residual; 0 when SplitWrist is exact. A
+// cheap score (no constrained fit). NaN when rig.wrist.ok is false or the
+// hinge axes are degenerate.
+double WristLimitExcessRad(const ArmOutputRig& rig, const Quat& R_FH,
+                           double near_twist_rad);
+
 // The hand twist [deg] the twist bones share for this pose: with
 // rig.use_wrist_hinges and rig.wrist.ok, SplitWrist's (exact, or the best
 // fit within the limits); else the arm IK's `ik_twist_deg` (swing-twist,

@@ -1,7 +1,7 @@
 // The choice among a primitive's alternative grips (SPEC §4 leaves some
 // freedom, GraspVariantCount): each is scored by the analytic arm IK's
-// wrist angles (SPEC §6) against the wrist's joint ranges, then against
-// the functional hand position, and the first the arm can take is kept.
+// solve (SPEC §6) against the wrist's joint ranges, and the first the arm
+// can take is kept.
 #ifndef OBJIK_IK_GRASP_CHOICE_H_
 #define OBJIK_IK_GRASP_CHOICE_H_
 
@@ -43,18 +43,20 @@ struct GripChoiceResult {
   int tried = 0;          // variants solved (1 when the usual grip fits)
   GraspResult grasp;      // the chosen grip
   ArmIkResult ik;         // the analytic solve for it
-  double excess_deg = 0;  // the chosen grip's score: WristMissDeg with the
-                          // wrist's hinges, else WristRangeExcessDeg
+  double excess_deg = 0;  // the chosen grip's score [deg]: with the wrist's
+                          // hinges WristLimitExcessRad, else
+                          // WristRangeExcessDeg
 };
 
-// Chooses the grip of one arm on one primitive (SPEC §4, §6): the usual
-// grip (variant 0) when the arm reaches it with the wrist within its
-// ranges; else, of all variants, the one reached, then least beyond the
-// ranges, then nearest the functional hand position (ties: lower variant).
-// "Within the ranges": with `output` describing the wrist's hinges
-// (output->wrist.ok), the hinges take the hand's rotation exactly within
-// their limits (WristMissDeg, the miss is the score); else the arm IK's
-// wrist angles lie within `ranges` (WristRangeExcessDeg).
+// Chooses the grip of one arm on one primitive (SPEC §4, §6): the first
+// variant, in GraspJob::variant order (0 = the usual grip), that the arm
+// reaches with the wrist within its ranges; when none does, of all
+// variants the one reached, then least beyond the ranges, then nearest the
+// functional hand position (ties: the lower variant). "Within the ranges":
+// with `output` describing the wrist's hinges (output->wrist.ok), the
+// hinges take the hand's rotation exactly within their limits
+// (WristLimitExcessRad, its excess is the score); else the arm IK's wrist
+// angles lie within `ranges` (WristRangeExcessDeg).
 struct GripChoiceJob {
   GraspJob grasp;  // the primitive and body; `variant` is ignored
   ArmIkJob arm;    // rig, axes, shoulder, arm; target and hand axes ignored;
