@@ -140,6 +140,12 @@ class TrialWorld {
   const ScenePose& scene_pose(const sim::MujocoObject* object) const;
   // Upper arm + forearm length of `arm` [m].
   double arm_length(ik::Arm arm) const;
+  // "" when both arms have the joints the arm IK's poses need (3 DOF at
+  // the shoulder, 3 from the elbow down to the hand: twist and wrist, SPEC
+  // §6 step 5); else one line naming the character, arm, bodies and DOF
+  // counts (the host then best-fits what the joints cannot take, so the
+  // errors measure the rig, not the IK).
+  std::string ArmWarning() const;
   // The shoulder of `arm` now, world [m].
   ik::Vec3 Shoulder(ik::Arm arm) const;
   // The palm point of `arm` now (PalmPoint of its rig), world [m].

@@ -343,6 +343,8 @@ class ReachExperiment final : public Experiment {
       sink->ReportProgress(trial + 1, config.trials);
     }
     sink->SetConfig("grab_duration_s", kDuration_s);
+    const std::string warning = tw.ArmWarning();
+    if (!warning.empty()) sink->SetConfig("arm_warning", warning);
     sink->SetConfig("far_share", 1.0 / kFarEvery);
     SetReachMetrics(*table, kinds, solve_ns, sink);
     sink->AddPlot({"palm_err",

@@ -67,6 +67,40 @@ TrialWorld::TrialWorld(const RunConfig& config)
   ResetTrial(nullptr);
 }
 
+std::string TrialWorld::ArmWarning() const {
+  // rotational DOF the IK's poses use (SPEC §6 step 5)
+  constexpr int kShoulderDof = 3, kWristDof = 3;
+  const mjModel* m = world_->scene().model();
+  const sim::MujocoCharacter& ch = *world_->characters()[0];
+  const auto name = [m](int body) {
+    const char* n = mj_id2name(m, mjOBJ_BODY, body);
+    return std::string(n != nullptr ? n : "?");
+  };
+  std::string out;
+  for (ik::Arm arm : {ik::Arm::kRight, ik::Arm::kLeft}) {
+    const ik::ArmBones& b = skeleton_.arms[ik::ArmIndex(arm)];
+    const int upper = ch.BodyOf(b.upper_arm);
+    const int forearm = ch.BodyOf(b.forearm);
+    const int hand = ch.BodyOf(b.hand);
+    // the wrist: every body after the forearm down to the hand
+    int wrist = 0;
+    for (int a = hand; a > 0 && a != forearm; a = m->body_parentid[a]) {
+      wrist += m->body_dofnum[a];
+    }
+    const int shoulder = m->body_dofnum[upper];
+    if (shoulder >= kShoulderDof && wrist >= kWristDof) continue;
+    out += std::string(out.empty() ? "" : "; ") + "character '" +
+           ch.RootName() + "': " + (arm == ik::Arm::kLeft ? "left" : "right") +
+           " arm: shoulder '" + name(upper) + "' has " +
+           std::to_string(shoulder) + " of " + std::to_string(kShoulderDof) +
+           " DOF, wrist ('" + name(forearm) + "' to '" + name(hand) + "') " +
+           std::to_string(wrist) + " of " + std::to_string(kWristDof) +
+           " (SPEC §6); the poses the joints cannot take are best-fit, so the"
+           " errors measure the rig, not the IK";
+  }
+  return out;
+}
+
 TrialWorld::~TrialWorld() { world_->stepper().SetIkUpdate(nullptr); }
 
 const ScenePose& TrialWorld::scene_pose(const sim::MujocoObject* object) const {

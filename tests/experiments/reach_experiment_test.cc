@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "ik_experiment_testing.h"
 
@@ -22,9 +24,9 @@ TEST(ReachExperiment, ASmokeRunReportsEveryContractMetric) {
        {"trials", "reachable", "grabbed_fraction", "palm_err_mm_p50",
         "palm_err_mm_p95", "wrist_err_mm_p95", "axis_err_deg_p95",
         "wrist_comfort_dev_deg_p50", "self_collision_fraction",
-        "joint_limit_violation_fraction",
-        "unreachable_fingers_open_fraction", "time_to_grab_ms_p50",
-        "solve_ns_p50", "step_us_p50", "physics_us_p50", "ik_us_p50"}) {
+        "joint_limit_violation_fraction", "unreachable_fingers_open_fraction",
+        "time_to_grab_ms_p50", "solve_ns_p50", "step_us_p50", "physics_us_p50",
+        "ik_us_p50"}) {
     EXPECT_NE(summary.metrics.Find(key), nullptr) << key;
   }
   EXPECT_EQ(*summary.metrics.Find("trials"), 7);
@@ -48,10 +50,50 @@ TEST(ReachExperiment, RunsInDynamicModeAndWithAnotherSolver) {
   const Summary dynamic =
       RunSmall("reach", 3, 1, FreshDir("reach_dynamic"), "dynamic");
   EXPECT_EQ(dynamic.config.Find("mode")->Csv(), "dynamic");
-  const testing::Result r =
-      Objik({"run", "reach", "--trials", "2", "--method", "ccd", "--out",
-             FreshDir("reach_ccd")});
+  const testing::Result r = Objik({"run", "reach", "--trials", "2", "--method",
+                                   "ccd", "--out", FreshDir("reach_ccd")});
   EXPECT_EQ(r.code, 0) << r.err;
+}
+
+TEST(ReachExperiment, SplitsOffTheTrialsTheWristCanTakeOnTheDefaultScene) {
+  const Summary summary = RunSmall("reach", 12, 1, FreshDir("reach_range"));
+  const double* reachable = summary.metrics.Find("reachable");
+  const double* in_range = summary.metrics.Find("in_range_reachable");
+  ASSERT_NE(in_range, nullptr);
+  EXPECT_LE(*in_range, *reachable);
+  EXPECT_GT(*in_range, 0);
+  ASSERT_NE(summary.metrics.Find("palm_err_mm_p95_in_range"), nullptr);
+  // the project's humanoid has every joint the IK's poses need
+  EXPECT_EQ(summary.config.Find("arm_warning"), nullptr);
+}
+
+// MuJoCo's sample humanoid (libmujoco-samples): 2-DOF shoulders, no wrist.
+constexpr char kSampleHumanoid[] =
+    "/usr/share/mujoco/model/humanoid/humanoid.xml";
+
+TEST(ReachExperiment, RunsOnMujocosSampleHumanoidAndNamesTheJointsItLacks) {
+  if (!std::filesystem::exists(kSampleHumanoid)) {
+    GTEST_SKIP() << kSampleHumanoid << " not installed";
+  }
+  // the sample humanoid with a ball to reach (include paths are relative)
+  const std::string dir = FreshDir("reach_sample_humanoid");
+  const std::string scene = dir + "/scene.xml";
+  std::ofstream(scene)
+      << "<mujoco><include file=\""
+      << std::filesystem::relative(kSampleHumanoid, dir).string()
+      << "\"/><worldbody><body name=\"ball\" pos=\"0.4 -0.3 1.2\">"
+         "<freejoint/><geom type=\"sphere\" size=\"0.037\" mass=\"0.1\"/>"
+         "<site name=\"grip_ball\" type=\"sphere\" size=\"0.037\"/>"
+         "</body></worldbody></mujoco>";
+  const testing::Result r = Objik({"run", "reach", "--scene", scene, "--trials",
+                                   "2", "--out", dir + "/out"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const std::string summary = ReadText(dir + "/out/reach.summary.json");
+  EXPECT_NE(summary.find("\"arm_warning\""), std::string::npos);
+  EXPECT_NE(summary.find("shoulder 'right_upper_arm' has 2 of 3 DOF"),
+            std::string::npos)
+      << summary;
+  EXPECT_NE(summary.find("'left_hand') 0 of 3"), std::string::npos) << summary;
 }
 
 TEST(ReachExperiment, ABadScenePathFailsWithOneLineNamingIt) {
