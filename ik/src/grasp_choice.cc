@@ -1,5 +1,5 @@
 // GripChoiceJob: the alternative grips scored by the analytic arm IK's
-// wrist angles (SPEC §4, §6).
+// solve against the wrist's hinge limits or ranges (SPEC §4, §6).
 #include "objik/ik/grasp_choice.h"
 
 #include <algorithm>
