@@ -7,9 +7,11 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 #include <limits>
+#include <random>
 #include <vector>
 
 #include "fake_character.h"
+#include "objik/ik/grasp_choice.h"
 #include "objik/ik/rotation.h"
 
 namespace objik::ik {
@@ -305,6 +307,62 @@ TEST(Framework, CarryWithBothArmsAlignsTheContactsWithTheShoulders) {
   EXPECT_GT(std::abs(glm::dot(y_O, shoulders)), 1 - 1e-9);
   for (const auto& call : rig.calls()) (void)call;
   EXPECT_TRUE(fw.Info(id).places_object);
+}
+
+// The GRAB takes the grip GripChoiceJob chooses for the arm as it stands
+// (SPEC §4, §6): where the usual grip is beyond the wrist's ranges, the
+// contact is the alternative's, and the fingers close on it.
+TEST(Framework, GrabTakesTheGripTheWristCanTake) {
+  FakeCharacter rig = BuildHumanoidRig();
+  const Skeleton sk = IdentifySkeleton(rig);
+  ASSERT_TRUE(sk.ok) << sk.reason;
+  const ArmBones& arm = sk.arms[ArmIndex(Arm::kRight)];
+  Primitive book;
+  book.type = PrimitiveType::kBox;
+  book.size = {0.1, 0.07, 0.015};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int checked = 0;
+  for (int i = 0; i < 200 && checked < 3; ++i) {
+    FakeObject object(
+        rig.BonePosition(arm.upper_arm) +
+            Vec3(0.35 + 0.1 * u(rng), 0.2 * u(rng), -0.2 + 0.2 * u(rng)),
+        {book});
+    object.SetRotation(glm::angleAxis(
+        3.0 * u(rng), glm::normalize(Vec3(u(rng), u(rng), u(rng)))));
+    GripChoiceJob choice;
+    choice.grasp.primitive = book;
+    choice.grasp.p_WO = object.Position();
+    choice.grasp.R_WO = object.Rotation();
+    choice.grasp.arm = Arm::kRight;
+    choice.grasp.axes = CurrentBodyAxes(sk, rig);
+    choice.grasp.p_WS = rig.BonePosition(arm.upper_arm);
+    choice.grasp.upper_len = arm.rig.upper_len;
+    choice.grasp.hand_len = arm.rig.hand_len;
+    choice.grasp.hand_thickness = arm.rig.hand_thickness;
+    choice.arm.arm = Arm::kRight;
+    choice.arm.axes = choice.grasp.axes;
+    choice.arm.p_WS = choice.grasp.p_WS;
+    choice.arm.rig = arm.rig;
+    if (!choice.Validate()) continue;
+    const GripChoiceResult chosen = choice.Run();
+    if (chosen.variant == 0 || !chosen.ik.reached || chosen.excess_deg > 0) {
+      continue;  // the usual grip fits, or none does
+    }
+    Framework fw;
+    const int id = fw.NewInteraction(&rig, &object, 0.6, Arm::kRight);
+    ASSERT_GE(id, 0) << fw.RefusalReason(id);
+    RunFor(&fw, 0.7);
+    ASSERT_TRUE(fw.HasGrabbed(id));
+    const ContactInfo k = fw.Info(id).contacts[0];
+    EXPECT_LT(glm::length(k.p_WC - chosen.grasp.p_WC), 1e-9);
+    EXPECT_LT(glm::length(k.hand_long_W - chosen.grasp.hand_long_W), 1e-9);
+    EXPECT_LT(k.palm_error_m, 1e-6);
+    EXPECT_LT(k.axis_error_deg, 1e-4);
+    ++checked;
+    rig = BuildHumanoidRig();  // back to the rest pose
+  }
+  EXPECT_EQ(checked, 3);  // such placements exist
 }
 
 }  // namespace
