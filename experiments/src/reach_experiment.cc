@@ -13,6 +13,8 @@
 #include "ik_experiments.h"
 #include "objik/exp/metrics.h"
 #include "objik/ik/arm_ik.h"
+#include "objik/ik/grasp_choice.h"
+#include "reach_experiment_metrics.h"
 
 namespace objik::exp {
 namespace {
@@ -64,6 +66,7 @@ struct TrialOutcome {
   double finger_flex_deg = 0;
   double target_reach = std::nan("");  // |wrist target − shoulder| / length
   double solve_ns = std::nan("");
+  double choice_ns = std::nan("");  // the grip choice (GripChoiceJob)
 };
 
 // Draws a placement over `arm`'s workspace (`far`: beyond its reach).
@@ -130,6 +133,40 @@ double TimeSolve(TrialWorld* tw, int id, ik::Arm arm, ik::IkMethod method) {
   return std::nan("");
 }
 
+// Median wall-clock time of the grip choice (GripChoiceJob, as the
+// framework runs it once at the start of a GRAB) for the trial's primitive
+// from the arm as it is now.
+double TimeChoice(TrialWorld* tw, const TrialSetup& setup) {
+  const ik::ArmOutputRig& rig = tw->rig(setup.arm);
+  const ik::ArmRig& a = rig.bones.rig;
+  ik::GripChoiceJob job;
+  job.grasp.primitive = setup.ref.object->Primitives()[setup.ref.index];
+  job.grasp.p_WO = setup.ref.object->Position();
+  job.grasp.R_WO = setup.ref.object->Rotation();
+  job.grasp.arm = setup.arm;
+  job.grasp.axes = ik::CurrentBodyAxes(tw->skeleton(), tw->character());
+  job.grasp.p_WS = tw->Shoulder(setup.arm);
+  job.grasp.upper_len = a.upper_len;
+  job.grasp.hand_len = a.hand_len;
+  job.grasp.hand_thickness = a.hand_thickness;
+  job.arm.arm = setup.arm;
+  job.arm.axes = job.grasp.axes;
+  job.arm.p_WS = job.grasp.p_WS;
+  job.arm.rig = a;
+  if (rig.use_wrist_hinges) job.output = &rig;
+  std::vector<double> ns;
+  int sink = 0;
+  for (int i = 0; i < kSolveRepeats; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const ik::GripChoiceResult result = job.Run();
+    const auto t1 = std::chrono::steady_clock::now();
+    sink += result.tried;
+    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+  }
+  if (sink <= 0) return std::nan("");  // refused
+  return Percentile(ns, 50);
+}
+
 // Runs one trial: GRAB until HasGrabbed or the timeout, then measures.
 TrialOutcome RunTrial(TrialWorld* tw, const TrialSetup& setup,
                       ik::IkMethod method, ResultSink* sink) {
@@ -154,106 +191,8 @@ TrialOutcome RunTrial(TrialWorld* tw, const TrialSetup& setup,
   out.finger_flex_deg = tw->FingerFlexDeg(setup.arm);
   out.self_contacts = tw->SelfContacts(setup.arm);
   out.solve_ns = TimeSolve(tw, id, setup.arm, method);
+  out.choice_ns = TimeChoice(tw, setup);
   return out;
-}
-
-// The reachable, grabbed trials whose contact frame the wrist's joints can
-// take (in_range: want_miss_deg within kJointLimitSlackDeg): their count and
-// palm / axis errors, apart from the trials whose grip asks the wrist for
-// the impossible.
-void SetInRangeMetrics(const CsvTable& table, ResultSink* sink) {
-  const std::vector<double> reachable = table.Column("reachable"),
-                            grabbed = table.Column("grabbed"),
-                            in_range = table.Column("in_range"),
-                            palm = table.Column("palm_err_mm"),
-                            axis = table.Column("axis_err_deg");
-  int count = 0;
-  std::vector<double> p, a;
-  for (size_t i = 0; i < reachable.size(); ++i) {
-    if (reachable[i] == 0 || in_range[i] == 0) continue;
-    ++count;
-    if (grabbed[i] == 0) continue;
-    p.push_back(palm[i]);
-    a.push_back(axis[i]);
-  }
-  sink->SetMetric("in_range_reachable", count);
-  sink->SetMetric("palm_err_mm_p95_in_range", Percentile(p, 95));
-  sink->SetMetric("axis_err_deg_p95_in_range", Percentile(a, 95));
-}
-
-// palm_err_mm_p95_KIND and axis_err_deg_p95_KIND per primitive kind
-// (reachable, grabbed trials), kinds in order of first appearance.
-void SetPerKindMetrics(const CsvTable& table,
-                       const std::vector<std::string>& kinds,
-                       ResultSink* sink) {
-  const std::vector<double> reachable = table.Column("reachable"),
-                            grabbed = table.Column("grabbed"),
-                            palm = table.Column("palm_err_mm"),
-                            axis = table.Column("axis_err_deg");
-  std::vector<std::string> seen;
-  for (const std::string& kind : kinds) {
-    if (std::find(seen.begin(), seen.end(), kind) != seen.end()) continue;
-    seen.push_back(kind);
-    std::vector<double> p, a;
-    for (size_t i = 0; i < kinds.size(); ++i) {
-      if (kinds[i] != kind || reachable[i] == 0 || grabbed[i] == 0) continue;
-      p.push_back(palm[i]);
-      a.push_back(axis[i]);
-    }
-    sink->SetMetric("palm_err_mm_p95_" + kind, Percentile(p, 95));
-    sink->SetMetric("axis_err_deg_p95_" + kind, Percentile(a, 95));
-  }
-}
-
-// Sets the CONTRACT.md reach metrics from the table.
-void SetReachMetrics(const CsvTable& table,
-                     const std::vector<std::string>& kinds,
-                     const std::vector<double>& solve_ns, ResultSink* sink) {
-  const std::vector<double> reachable = table.Column("reachable");
-  const std::vector<double> grabbed = table.Column("grabbed");
-  std::vector<bool> grabbed_of_reachable, fingers_open, self, limits;
-  std::vector<double> palm, wrist, axis, comfort, time;
-  const auto column = [&table](const char* name) { return table.Column(name); };
-  const std::vector<double> palm_all = column("palm_err_mm"),
-                            wrist_all = column("wrist_err_mm"),
-                            axis_all = column("axis_err_deg"),
-                            comfort_all = column("comfort_dev_deg"),
-                            time_all = column("time_to_grab_ms"),
-                            contacts = column("self_contacts"),
-                            excess = column("joint_limit_excess_deg");
-  for (size_t i = 0; i < reachable.size(); ++i) {
-    self.push_back(contacts[i] > 0);
-    limits.push_back(excess[i] > kJointLimitSlackDeg);
-    if (reachable[i] == 0) {
-      fingers_open.push_back(grabbed[i] == 0);
-      continue;
-    }
-    grabbed_of_reachable.push_back(grabbed[i] != 0);
-    if (grabbed[i] == 0) continue;
-    palm.push_back(palm_all[i]);
-    wrist.push_back(wrist_all[i]);
-    axis.push_back(axis_all[i]);
-    comfort.push_back(comfort_all[i]);
-    time.push_back(time_all[i]);
-  }
-  sink->SetMetric("trials", static_cast<double>(reachable.size()));
-  sink->SetMetric("reachable",
-                  static_cast<double>(grabbed_of_reachable.size()));
-  sink->SetMetric("grabbed_fraction", Fraction(grabbed_of_reachable));
-  sink->SetMetric("palm_err_mm_p50", Percentile(palm, 50));
-  sink->SetMetric("palm_err_mm_p95", Percentile(palm, 95));
-  sink->SetMetric("wrist_err_mm_p95", Percentile(wrist, 95));
-  sink->SetMetric("axis_err_deg_p95", Percentile(axis, 95));
-  sink->SetMetric("wrist_comfort_dev_deg_p50", Percentile(comfort, 50));
-  sink->SetMetric("self_collision_fraction", Fraction(self));
-  sink->SetMetric("joint_limit_violation_fraction", Fraction(limits));
-  sink->SetMetric("unreachable_fingers_open_fraction", Fraction(fingers_open));
-  sink->SetMetric("time_to_grab_ms_p50", Percentile(time, 50));
-  sink->SetMetric("solve_ns_p50", Percentile(solve_ns, 50));
-  sink->SetMetric("palm_err_mm_max", Max(palm));
-  sink->SetMetric("axis_err_deg_max", Max(axis));
-  SetPerKindMetrics(table, kinds, sink);
-  SetInRangeMetrics(table, sink);
 }
 
 const char* ArmName(ik::Arm arm) {
@@ -299,7 +238,7 @@ class ReachExperiment final : public Experiment {
                                       "x",
                                       "y",
                                       "z"});
-    std::vector<double> solve_ns;
+    std::vector<double> solve_ns, choice_ns;
     std::vector<std::string> kinds;
     for (int trial = 0; trial < config.trials; ++trial) {
       // primitives in turn, both arms in turn, every kFarEvery-th far
@@ -339,6 +278,7 @@ class ReachExperiment final : public Experiment {
                      setup.p_WP.y,
                      setup.p_WP.z});
       if (o.grabbed) solve_ns.push_back(o.solve_ns);
+      if (std::isfinite(o.choice_ns)) choice_ns.push_back(o.choice_ns);
       kinds.push_back(ik::PrimitiveTypeName(ref.type));
       sink->ReportProgress(trial + 1, config.trials);
     }
@@ -347,6 +287,8 @@ class ReachExperiment final : public Experiment {
     if (!warning.empty()) sink->SetConfig("arm_warning", warning);
     sink->SetConfig("far_share", 1.0 / kFarEvery);
     SetReachMetrics(*table, kinds, solve_ns, sink);
+    // once per GRAB start, apart from the per-frame solve above
+    sink->SetMetric("grip_choice_ns_p50", Percentile(choice_ns, 50));
     sink->AddPlot({"palm_err",
                    "palm error (reachable, grabbed)",
                    "",
