@@ -80,6 +80,11 @@ struct ArmMeasure {
   double want_ext_deg = std::nan("");
   double want_ulnar_deg = std::nan("");
   double want_twist_deg = std::nan("");
+  // How far [deg] the wrist's joints, with the forearm where it is, leave
+  // the hand from the contact frame at best (ik::WristMissDeg; without
+  // described wrist hinges the wanted angles' excess over ik::WristRanges):
+  // > 0 = no arm solve puts this forearm's hand on the contact frame.
+  double want_miss_deg = std::nan("");
   ik::Vec3 p_W_palm{0.0};        // palm point now
   ik::Vec3 p_WC{0.0};            // contact point now
 };
@@ -135,6 +140,12 @@ class TrialWorld {
   const ScenePose& scene_pose(const sim::MujocoObject* object) const;
   // Upper arm + forearm length of `arm` [m].
   double arm_length(ik::Arm arm) const;
+  // "" when both arms have the joints the arm IK's poses need (3 DOF at
+  // the shoulder, 3 from the elbow down to the hand: twist and wrist, SPEC
+  // §6 step 5); else one line naming the character, arm, bodies and DOF
+  // counts (the host then best-fits what the joints cannot take, so the
+  // errors measure the rig, not the IK).
+  std::string ArmWarning() const;
   // The shoulder of `arm` now, world [m].
   ik::Vec3 Shoulder(ik::Arm arm) const;
   // The palm point of `arm` now (PalmPoint of its rig), world [m].
