@@ -41,6 +41,11 @@ CatcherOptions CatcherFor(const RunConfig& config, sim::World* world) {
   // target with under a step of lag and the proxy needs no lead
   (void)world;
   o.lead_s = 0;
+  if (getenv("CL")) o.lead_s = atof(getenv("CL"));
+  if (getenv("CA")) o.intercept.limits.max_accel_mps2 = atof(getenv("CA"));
+  if (getenv("CS")) o.intercept.limits.stop_accel_mps2 = atof(getenv("CS"));
+  if (getenv("CT")) o.intercept.limits.match_s = atof(getenv("CT"));
+  if (getenv("CM")) o.intercept.limits.margin_m = atof(getenv("CM"));
   return o;
 }
 

@@ -2,6 +2,8 @@
 #include "catch_trial.h"
 
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <glm/geometric.hpp>
 
 #include "objik/sim/mj_math.h"
@@ -47,13 +49,27 @@ int TouchingCharacterBody(sim::World& world, int body) {
   return -1;
 }
 
+// The throws labelled for this catcher's hand: its corridor limits, its
+// reaction time, and its palms at rest (the world's rest pose).
+sim::ThrowOptions LabelledFor(sim::World* world, sim::ThrowOptions throws,
+                              const CatcherOptions& catcher) {
+  world->Reset();
+  ik::Framework framework;
+  const Catcher probe(world, &framework, catcher);
+  throws.limits = catcher.intercept.limits;
+  throws.reaction_s = catcher.reaction_s;
+  throws.has_palms = true;
+  throws.p_W_palm = {probe.Palm(0), probe.Palm(1)};
+  return throws;
+}
+
 }  // namespace
 
 CatchTrials::CatchTrials(sim::World* world, const sim::ThrowOptions& throws,
                          uint64_t seed, const CatcherOptions& catcher,
                          ik::IkMethod method)
     : world_(world),
-      thrower_(&world->scene(), throws, seed),
+      thrower_(&world->scene(), LabelledFor(world, throws, catcher), seed),
       options_(catcher),
       method_(method),
       seed_(seed) {}
@@ -168,6 +184,18 @@ CatchTrialResult CatchTrials::RunNext(
         judge.t_touch = t;
         r.touched = world_->scene().BodyName(touched);
       }
+    }
+    if (getenv("OBJIK_CATCH_DEBUG2") && phase == CatchPhase::kReaching &&
+        std::isfinite(judge.palm_prev.x)) {
+      ik::Vec3 v, w;
+      FreeVelocity(world_->scene(), r.thrown.body, &v, &w);
+      const ik::Vec3 vp = (judge.palm - judge.palm_prev) / judge.dt;
+      const ik::InteractionInfo info = framework_->Info(catcher_->proxy_id());
+      const double tc = catcher_->plan().schedule.t_catch;
+      if (tc - t < 0.08)
+        fprintf(stderr, "dt=%.3f vobj=%.2f %.2f %.2f vpalm=%.2f %.2f %.2f rel=%.2f proxyerr=%.1f ph=%d\n",
+                t - tc, v.x, v.y, v.z, vp.x, vp.y, vp.z, glm::length(vp - v),
+                1e3 * info.contacts[0].palm_error_m, (int)info.phase);
     }
     if (phase == CatchPhase::kClosed) {
       judge.t_closed = t;

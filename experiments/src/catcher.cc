@@ -3,7 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 
+#include "objik/ik/catch_grip.h"
 #include "objik/sim/errors.h"
 
 namespace objik::exp {
@@ -108,6 +111,12 @@ void Catcher::BeginThrow(sim::MujocoObject* object, double t_release) {
   aborted_ = false;
 }
 
+ik::Vec3 Catcher::Palm(int arm) const {
+  const ik::ArmOutputRig& rig = rigs_[arm];
+  return ik::PalmPoint(rig, character_->BonePosition(rig.bones.hand),
+                       character_->BoneRotation(rig.bones.hand));
+}
+
 ik::InterceptJob Catcher::Job(double t_now) const {
   ik::InterceptJob job;
   job.fit = &fit_;
@@ -121,9 +130,7 @@ ik::InterceptJob Catcher::Job(double t_now) const {
     a.arm = i == 0 ? ik::Arm::kRight : ik::Arm::kLeft;
     a.reach = envelope_.arms[i];
     a.p_WS = character_->BonePosition(rig.bones.upper_arm);
-    a.p_W_palm =
-        ik::PalmPoint(rig, character_->BonePosition(rig.bones.hand),
-                      character_->BoneRotation(rig.bones.hand));
+    a.p_W_palm = Palm(i);
     a.axes = axes;
     a.upper_len = rig.bones.rig.upper_len;
     a.hand_len = rig.bones.rig.hand_len;
@@ -145,7 +152,10 @@ void Catcher::BeforeIk(double t) {
     fit_ = ik::Fit(window_, fit_options_);
   }
   const bool due = t - last_decision_t_ >= options_.decide_every_s - 1e-9;
-  if (phase_ == CatchPhase::kWatching && fit_.ok() && due) Decide(t);
+  const bool reacted = t >= t_release_ + options_.reaction_s - 1e-9;
+  if (phase_ == CatchPhase::kWatching && fit_.ok() && due && reacted) {
+    Decide(t);
+  }
   if (phase_ == CatchPhase::kReaching && fit_.ok() && due) Recheck(t);
   if (phase_ == CatchPhase::kWatching &&
       t - t_release_ > options_.give_up_s) {
@@ -162,21 +172,34 @@ void Catcher::Decide(double t) {
   if (w.newest().t - w[0].t < options_.min_span_s - 1e-9) return;
   const ik::InterceptJob job = Job(t);
   ik::InterceptPlan plan = job.Run();
+  if (getenv("OBJIK_CATCH_DEBUG")) {
+    fprintf(stderr,
+            "t=%.3f ok=%d arm=%d tc=%.3f margin=%.3f slack=%.3f acc=%.0f "
+            "cos=%.2f wrist=%.1f speed=%.2f\n",
+            t - t_release_, plan.ok(), plan.arm, plan.schedule.t_catch - t_release_,
+            plan.margin_m, plan.time_slack_s, plan.peak_accel_mps2,
+            plan.approach_cos, plan.wrist_excess_deg,
+            glm::length(plan.v_WO_catch));
+  }
   if (!plan.ok()) return;
   // the plan must hold with the prediction's uncertainty too
   const double sigma =
       fit_.PositionStdDev(plan.schedule.t_catch, options_.sigma_m);
   if (plan.margin_m < options_.confidence_sigmas * sigma) return;
+  // wait (and watch) while the GRAB can still start later
+  if (plan.time_slack_s > options_.decide_every_s) return;
   plan_ = plan;
   commit_t_ = t;
+  plan_.grab_s = plan.schedule.t_catch - t;
   MoveProxy(t);
   // the framework advances a new interaction by dt in this frame's Update:
   // one step more makes the fingers close at the catch time
   const double dt = world_->scene().timestep();
   const ik::Arm arm = job.arms[plan.arm].arm;
   proxy_id_ = framework_->NewInteraction(character_, proxy_.get(),
-                                         plan.grab_s + dt, arm,
-                                         ik::Action::kGrab, plan.primitive);
+                                         plan_.grab_s + dt, arm,
+                                         ik::Action::kGrab, plan.primitive,
+                                         plan.direction);
   phase_ = proxy_id_ >= 0 ? CatchPhase::kReaching : CatchPhase::kRefused;
 }
 
@@ -197,6 +220,14 @@ void Catcher::MoveProxy(double t) {
   const ik::TrajectoryState s = fit_.Predict(sigma);
   proxy_->SetPosition(s.p_WO);
   proxy_->SetRotation(glm::normalize(s.q_WO));
+  // the catch grip keeps facing the flight direction at the catch
+  if (plan_.direction != 0) {
+    proxy_->SetPrimitive(
+        plan_.primitive,
+        ik::CatchGripOf(object_->Primitives()[plan_.primitive],
+                        proxy_->Rotation(), plan_.back_W)
+            .primitive);
+  }
 }
 
 void Catcher::AfterIk(double t) {

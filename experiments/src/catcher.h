@@ -50,6 +50,8 @@ class ProxyObject final : public ik::Object {
   const std::vector<ik::Primitive>& Primitives() const override {
     return primitives_;
   }
+  // Replaces primitive i (the catch grip, catch_grip.h).
+  void SetPrimitive(int i, const ik::Primitive& p) { primitives_[i] = p; }
 
  private:
   std::string name_;
@@ -73,6 +75,9 @@ struct CatcherOptions {
   double abort_margin_m = 0.03;
   double lead_s = 0;         // proxy ahead of the schedule [s]
   double give_up_s = 1.5;    // after release: stop watching [s]
+  // No GRAB starts earlier after the release (the human reaction time the
+  // catchable label assumes, sim::ThrowOptions::reaction_s) [s].
+  double reaction_s = ik::kCatchReaction_s;
 };
 
 // The wrist range of one arm from the scene's joints <prefix>wrist_flex
@@ -115,6 +120,9 @@ class Catcher {
   void LetGo();
   // Ends every interaction of this throw (the object is handed back).
   void EndThrow();
+
+  // The palm point of arm 0 (right) or 1 (left) now [m].
+  ik::Vec3 Palm(int arm) const;
 
   CatchPhase phase() const { return phase_; }
   bool attempted() const { return proxy_id_ >= 0; }

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
+#include "objik/ik/catch_grip.h"
 #include "objik/ik/grasp.h"
 #include "objik/ik/reach_motion.h"
 
@@ -31,12 +32,12 @@ bool Finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
 }
 
-// Clearance of a point from the corridor's limits (< 0 outside) [m].
-double Clearance(const InterceptArm& a, const InterceptOptions& o,
+// Clearance of a point from one arm's reach limits (< 0 outside) [m].
+double Clearance(const InterceptArm& a, const CatchLimits& l,
                  const Vec3& p_W) {
   const double inside =
-      a.reach.radius - o.margin_m - glm::length(p_W - a.reach.centre_W);
-  const double ahead = glm::dot(p_W - a.p_WS, a.axes.forward) - o.min_forward_m;
+      a.reach.radius - l.margin_m - glm::length(p_W - a.reach.centre_W);
+  const double ahead = glm::dot(p_W - a.p_WS, a.axes.forward) - l.min_forward_m;
   return std::min(inside, ahead);
 }
 
@@ -65,38 +66,59 @@ double GripWristExcess(const InterceptArm& a, double margin_deg,
                         r.wrist_twist_deg);
 }
 
+// One catch grip at the predicted state: the grasp and its wrist excess.
+GraspResult CatchGrasp(const InterceptJob& job, const InterceptArm& a,
+                       const TrajectoryState& s, const CatchGrip& grip,
+                       double* excess) {
+  GraspJob g;
+  g.primitive = grip.primitive;
+  g.direction = grip.direction;
+  g.p_WO = s.p_WO;
+  g.R_WO = glm::normalize(s.q_WO);
+  g.arm = a.arm;
+  g.axes = a.axes;
+  g.p_WS = a.p_WS;
+  g.upper_len = a.upper_len;
+  g.hand_len = a.hand_len;
+  g.hand_thickness = a.hand_thickness;
+  const GraspResult r = g.Run();
+  *excess = r.status == IkStatus::kOk
+                ? GripWristExcess(a, job.options.wrist_margin_deg, r)
+                : 1e9;
+  return r;
+}
+
 // The grip with the palm facing the incoming object best among those the
-// wrist can take, at the predicted state; false when no primitive can be
-// grasped (plan->wrist_excess_deg: the smallest excess seen).
+// wrist can take, at the predicted state (a sphere: over the candidate
+// catch normals, catch_grip.h); false when no primitive can be grasped
+// (plan->wrist_excess_deg: the smallest excess seen).
 bool BestGrip(const InterceptJob& job, const InterceptArm& a,
               const TrajectoryState& s, InterceptPlan* plan) {
   const double speed = glm::length(s.v_WO);
   const Vec3 incoming = speed > 1e-9 ? s.v_WO / speed : -a.axes.forward;
+  const Quat R_WO = glm::normalize(s.q_WO);
   bool found = false;
   plan->wrist_excess_deg = 1e9;
   for (size_t i = 0; i < job.primitives->size(); ++i) {
-    GraspJob g;
-    g.primitive = (*job.primitives)[i];
-    g.p_WO = s.p_WO;
-    g.R_WO = glm::normalize(s.q_WO);
-    g.arm = a.arm;
-    g.axes = a.axes;
-    g.p_WS = a.p_WS;
-    g.upper_len = a.upper_len;
-    g.hand_len = a.hand_len;
-    g.hand_thickness = a.hand_thickness;
-    const GraspResult r = g.Run();
-    if (r.status != IkStatus::kOk) continue;
-    const double excess = GripWristExcess(a, job.options.wrist_margin_deg, r);
-    plan->wrist_excess_deg = std::min(plan->wrist_excess_deg, excess);
-    if (excess > 0) continue;
-    // the palm normal is −back; the object comes from −incoming
-    const double cos = glm::dot(r.hand_back_W, incoming);
-    if (!found || cos > plan->approach_cos) {
-      plan->approach_cos = cos;
-      plan->primitive = static_cast<int>(i);
-      plan->p_WC_catch = r.p_WC;
-      found = true;
+    const Primitive& p = (*job.primitives)[i];
+    const int normals = p.type == PrimitiveType::kSphere ? kCatchNormals : 1;
+    for (int k = 0; k < normals; ++k) {
+      const Vec3 normal = CatchNormal(incoming, k);
+      const CatchGrip grip = CatchGripOf(p, R_WO, normal);
+      double excess = 0;
+      const GraspResult r = CatchGrasp(job, a, s, grip, &excess);
+      plan->wrist_excess_deg = std::min(plan->wrist_excess_deg, excess);
+      if (excess > 0) continue;
+      // the palm normal is −back; the object comes from −incoming
+      const double cos = glm::dot(r.hand_back_W, incoming);
+      if (!found || cos > plan->approach_cos) {
+        plan->approach_cos = cos;
+        plan->primitive = static_cast<int>(i);
+        plan->direction = grip.direction;
+        plan->back_W = normal;
+        plan->p_WC_catch = r.p_WC;
+        found = true;
+      }
     }
   }
   return found;
@@ -116,14 +138,18 @@ double WristExcessDeg(const WristRange& range, double ext_deg, double ulnar_deg,
 
 double CatchSchedule::Sigma(double t, double* rate, double* accel) const {
   double s = 0, r = 0, a = 0;
-  const double up = t_catch - t_arm, down = t_stop - t_catch;
-  if (t <= t_arm || up <= 0) {
-    s = t <= t_arm ? sigma_ready() : t_catch;
-  } else if (t <= t_catch) {
+  const double t_m = match();
+  const double up = t_m - t_arm, down = t_stop - t_catch;
+  if (t <= t_arm || (up <= 0 && t <= t_m)) {
+    s = t <= t_arm ? sigma_ready() : t_m;
+  } else if (t <= t_m) {
     const double u = (t - t_arm) / up;
     s = sigma_ready() + up * RampIntegral(u);
     r = Ramp(u);
     a = RampSlope(u) / up;
+  } else if (t <= t_catch) {
+    s = t;
+    r = 1;
   } else if (t < t_stop && down > 0) {
     // σ' = 1 − s(u): the mirrored ramp
     const double u = (t - t_catch) / down;
@@ -159,8 +185,10 @@ bool InterceptJob::Validate() const {
     }
   }
   const InterceptOptions& o = options;
-  return o.step_s > 0 && o.corridor_step_s > 0 && o.peak_speed_mps > 0 &&
-         o.stop_accel_mps2 > 0 && o.max_accel_mps2 > 0 && o.horizon_s > 0 &&
+  const CatchLimits& l = o.limits;
+  return o.step_s > 0 && l.corridor_step_s > 0 && o.peak_speed_mps > 0 &&
+         l.match_s >= 0 && l.min_stop_s >= 0 && l.stop_accel_mps2 > 0 &&
+         l.max_accel_mps2 > 0 && o.horizon_s > 0 &&
          std::isfinite(t_now);
 }
 
@@ -173,44 +201,35 @@ InterceptPlan InterceptJob::Evaluate(int arm, double t_catch) const {
   const InterceptArm& a = arms[arm];
   const InterceptOptions& o = options;
   plan.arm = arm;
-  plan.grab_s = t_catch - t_now;
   const TrajectoryState s = fit->Predict(t_catch);
   const double speed = glm::length(s.v_WO);
-  // the schedule: arm arrives at kArmEndFraction of the GRAB, the closing
-  // phase accelerates along the path, the ride-down stops within bounds
+  // the schedule: the shortest ramp and ride-down the hand can do; the
+  // GRAB must bring the palm to the ready point in its arm phase and leave
+  // the ramp and the match to its closing phase
   CatchSchedule& c = plan.schedule;
-  c.t_catch = t_catch;
-  c.t_arm = t_now + kArmEndFraction * plan.grab_s;
-  c.t_stop = t_catch + std::max(o.min_stop_s, speed / o.stop_accel_mps2);
+  c = MatchSchedule(t_catch, speed, o.limits);
   plan.p_WO_catch = s.p_WO;
   plan.v_WO_catch = s.v_WO;
-  const double ramp_s = std::max(c.t_catch - c.t_arm, 1e-6);
-  plan.peak_accel_mps2 =
-      kSmoothstepPeakRatio * speed / std::min(ramp_s, c.t_stop - c.t_catch);
-  // cheap checks first: time, acceleration, corridor; then the grip
+  plan.peak_accel_mps2 = kSmoothstepPeakRatio * speed /
+                         std::max(c.match() - c.t_arm, 1e-6);
   plan.p_WC_catch = s.p_WO;
   const Vec3 ready = fit->path.PositionAt(c.sigma_ready());
-  plan.time_slack_s =
-      plan.grab_s -
+  plan.grab_s = std::max(
       MinGrabDuration(glm::length(ready - a.p_W_palm), o.peak_speed_mps,
-                      o.min_grab_s);
-  plan.margin_m = 1e9;
-  const double end = c.sigma_stop();
-  for (double sigma = c.sigma_ready();; sigma += o.corridor_step_s) {
-    sigma = std::min(sigma, end);
-    plan.margin_m = std::min(
-        plan.margin_m, Clearance(a, o, fit->path.PositionAt(sigma)));
-    if (sigma >= end) break;
-  }
-  if (plan.time_slack_s < 0 || plan.margin_m < 0 ||
-      plan.peak_accel_mps2 > o.max_accel_mps2) {
-    return plan;
-  }
+                      o.min_grab_s),
+      ClosingGrabDuration(c));
+  plan.t_start = t_catch - plan.grab_s;
+  plan.time_slack_s = plan.t_start - t_now;
+  // cheap checks first: time, corridor; then the grip
+  plan.margin_m = CorridorMargin(fit->path, c, a.reach, a.p_WS,
+                                 a.axes.forward, o.limits);
+  if (plan.time_slack_s < 0 || plan.margin_m < 0) return plan;
   if (!BestGrip(*this, a, s, &plan)) {
     plan.approach_cos = -2;
     return plan;
   }
-  plan.margin_m = std::min(plan.margin_m, Clearance(a, o, plan.p_WC_catch));
+  plan.margin_m = std::min(plan.margin_m, Clearance(a, o.limits,
+                                                    plan.p_WC_catch));
   if (plan.margin_m >= 0 && plan.approach_cos >= o.min_approach_cos) {
     plan.status = InterceptStatus::kOk;
   }
@@ -224,7 +243,7 @@ InterceptPlan InterceptJob::Run() const {
     return best;
   }
   bool have_best = false;
-  const double first = t_now + options.min_grab_s;
+  const double first = t_now + options.min_grab_s;  // the shortest GRAB
   const double last = t_now + options.horizon_s;
   for (int arm = 0; arm < arm_count; ++arm) {
     for (double t = first; t <= last + 1e-9; t += options.step_s) {

@@ -46,6 +46,10 @@ ReachEnvelope ShoulderEnvelope(const Scene& scene, double radius_m) {
     envelope.arms[i].centre_W = ToVec3(scene.data()->xpos + 3 * body);
     envelope.arms[i].radius = radius_m;
   }
+  // forward = up × (left shoulder → right shoulder), horizontal
+  const ik::Vec3 right = envelope.arms[0].centre_W - envelope.arms[1].centre_W;
+  const ik::Vec3 forward = glm::cross(ik::Vec3(0, 0, 1), right);
+  if (glm::length(forward) > 1e-9) envelope.forward_W = glm::normalize(forward);
   return envelope;
 }
 

@@ -129,7 +129,17 @@ void Thrower::Label(Throw* t) const {
   const double t_end = t->flight_s + options_.label_tail_s;
   int arm = -1;
   const ik::SphereCrossing c = envelope_.Cross(path, 0.0, t_end, &arm);
-  t->catchable = c.enters;
+  t->enters = c.enters;
+  ik::MatchableJob match;
+  match.path = &path;
+  match.arms = envelope_.arms;
+  match.forward_W = envelope_.forward_W;
+  match.has_palms = options_.has_palms;
+  match.p_W_palm = options_.p_W_palm;
+  match.t_earliest_start = options_.reaction_s;
+  match.t_end = t_end;
+  match.limits = options_.limits;
+  t->catchable = c.enters && match.Run();
   t->arm = arm;
   t->enter_s = c.enters ? c.t_enter : 0.0;
   double clearance = 1e9;

@@ -2,8 +2,11 @@
 // refusal of uncatchable throws, and the catch schedule.
 #include "objik/ik/intercept.h"
 
+#include "objik/ik/catch_grip.h"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -117,17 +120,20 @@ TEST(InterceptJob, ChoosesAFeasiblePointInsideReach) {
   EXPECT_EQ(plan.arm, 0);
   const InterceptArm& a = job.arms[0];
   EXPECT_LE(glm::length(plan.p_WO_catch - a.reach.centre_W),
-            a.reach.radius - job.options.margin_m);
+            a.reach.radius - job.options.limits.margin_m);
   EXPECT_LE(glm::length(plan.p_WC_catch - a.reach.centre_W), a.reach.radius);
   EXPECT_GE(plan.margin_m, 0);
   EXPECT_GE(plan.time_slack_s, 0);
-  EXPECT_LE(plan.peak_accel_mps2, job.options.max_accel_mps2);
+  EXPECT_LE(plan.peak_accel_mps2, job.options.limits.max_accel_mps2 + 1e-9);
   EXPECT_GE(plan.approach_cos, job.options.min_approach_cos);
   // the time is one the arm can make: the GRAB covers the reach to the
   // ready point, and the catch is where the fit says the object will be
-  EXPECT_NEAR(plan.grab_s, plan.schedule.t_catch - job.t_now, 1e-12);
+  EXPECT_NEAR(plan.grab_s, plan.schedule.t_catch - plan.t_start, 1e-12);
+  EXPECT_GE(plan.t_start, job.t_now);
   const Vec3 ready = fit.path.PositionAt(plan.schedule.sigma_ready());
   EXPECT_GE(plan.grab_s, MinGrabDuration(glm::length(ready - a.p_W_palm)));
+  // the closing phase holds the ramp and the match
+  EXPECT_GE(plan.grab_s, ClosingGrabDuration(plan.schedule) - 1e-12);
   EXPECT_LT(glm::length(plan.p_WO_catch -
                         fit.path.PositionAt(plan.schedule.t_catch)),
             1e-12);
@@ -156,19 +162,104 @@ TEST(InterceptJob, RefusesACatchTheArmCannotMakeInTime) {
   const InterceptPlan late = job.Evaluate(0, 1.1);
   EXPECT_FALSE(late.ok());
   EXPECT_LT(late.time_slack_s, 0);
+  EXPECT_LT(late.t_start, job.t_now);
 }
 
-TEST(InterceptJob, RefusesAGripWhoseBackOfHandFacesTheIncomingObject) {
-  // the lob falls steeply onto the sphere grip's back of the hand (SPEC §4
-  // takes a ball from above): feasible in space and time, not by the grip
+TEST(InterceptJob, TurnsThePalmOfABallGripToTheIncomingBall) {
+  // the lob falls steeply: SPEC §4's sphere grip would take the ball from
+  // above with the back of the hand toward it; the catch grip puts the
+  // sphere's normal along the flight (catch_grip.h)
   const TrajectoryFit fit =
       FlightThrough(Vec3(2.2, -0.2, 1.6), Vec3(0.35, -0.2, 1.35), 1.1);
   const std::vector<Primitive> ball = Ball();
   const InterceptPlan plan = JobFor(&fit, &ball).Run();
+  ASSERT_TRUE(plan.ok());
+  EXPECT_EQ(plan.direction, 1);
+  EXPECT_GT(plan.approach_cos, 0.99);
+  EXPECT_NEAR(glm::dot(plan.back_W, glm::normalize(plan.v_WO_catch)), 1,
+              1e-9);
+}
+
+TEST(InterceptJob, RefusesAThrowTooFastForTheHandToMatch) {
+  // a flat 14 m/s throw through the middle of the sphere: no corridor
+  // inside reach lets the hand reach its speed and stop again
+  const TrajectoryFit fit =
+      FlightThrough(Vec3(5.0, -0.2, 1.45), Vec3(0.35, -0.2, 1.40), 0.33);
+  const std::vector<Primitive> ball = Ball();
+  InterceptJob job = JobFor(&fit, &ball);
+  job.t_now = 0.0;
+  const InterceptPlan plan = job.Run();
   EXPECT_FALSE(plan.ok());
-  EXPECT_GE(plan.margin_m, 0);
-  EXPECT_GE(plan.time_slack_s, 0);
-  EXPECT_LT(plan.approach_cos, InterceptOptions().min_approach_cos);
+  EXPECT_LT(plan.margin_m, 0);
+}
+
+TEST(CatchSchedule, MovesWithTheObjectThroughTheMatchWindow) {
+  CatchSchedule s{0.5, 0.6, 0.7, 0.56};
+  double rate = -1;
+  EXPECT_NEAR(s.Sigma(0.56, &rate), 0.56, 1e-12);
+  EXPECT_NEAR(rate, 1, 1e-12);
+  EXPECT_DOUBLE_EQ(s.Sigma(0.58, &rate), 0.58);
+  EXPECT_DOUBLE_EQ(rate, 1);
+  EXPECT_NEAR(s.sigma_ready(), 0.56 - 0.03, 1e-12);
+}
+
+TEST(MatchSchedule, TakesTheShortestRampAndStopTheLimitsAllow) {
+  CatchLimits l;
+  const CatchSchedule c = MatchSchedule(1.0, 6.0, l);
+  EXPECT_DOUBLE_EQ(c.t_catch, 1.0);
+  EXPECT_NEAR(c.match(), 1.0 - l.match_s, 1e-12);
+  EXPECT_NEAR(c.match() - c.t_arm, 1.5 * 6.0 / l.max_accel_mps2, 1e-12);
+  EXPECT_NEAR(c.t_stop - 1.0, 1.5 * 6.0 / l.stop_accel_mps2, 1e-12);
+  // the peak of σ'' × speed is the limit
+  double peak = 0;
+  for (double t = c.t_arm; t < c.match(); t += 1e-4) {
+    double rate = 0, accel = 0;
+    c.Sigma(t, &rate, &accel);
+    peak = std::max(peak, 6.0 * accel);
+  }
+  EXPECT_NEAR(peak, l.max_accel_mps2, 1.0);
+  EXPECT_NEAR(ClosingGrabDuration(c),
+              (1.0 - c.t_arm) / (1 - kArmEndFraction), 1e-12);
+}
+
+TEST(MatchableJob, AcceptsASlowLobAndRejectsAFastThrowAndAMiss) {
+  const auto matchable = [](const TrajectoryFit& fit) {
+    MatchableJob job;
+    job.path = &fit.path;
+    job.arms = {Sphere{Vec3(0, -0.2, 1.43), 0.67},
+                Sphere{Vec3(0, 0.2, 1.43), 0.67}};
+    job.t_earliest_start = kCatchReaction_s;
+    job.t_end = 1.5;
+    return job.Run();
+  };
+  // FlightThrough anchors the path at its last observation: same positions
+  EXPECT_TRUE(matchable(
+      FlightThrough(Vec3(2.2, -0.2, 1.6), Vec3(0.35, -0.2, 1.35), 1.1)));
+  EXPECT_FALSE(matchable(
+      FlightThrough(Vec3(5.0, -0.2, 1.45), Vec3(0.35, -0.2, 1.40), 0.33)));
+  EXPECT_FALSE(matchable(
+      FlightThrough(Vec3(3, -1.2, 1.5), Vec3(0.3, -1.17, 1.4), 0.9)));
+}
+
+TEST(CatchGripOf, PutsASpheresNormalAlongTheBackAndLeavesOthersAlone) {
+  Primitive sphere = Ball()[0];
+  const Quat R_WO = glm::angleAxis(0.7, glm::normalize(Vec3(1, 2, 3)));
+  const Vec3 back = glm::normalize(Vec3(-1, 0.2, -0.5));
+  const CatchGrip g = CatchGripOf(sphere, R_WO, back);
+  EXPECT_EQ(g.direction, 1);
+  const Vec3 z_W = R_WO * (g.primitive.R_OP * Vec3(0, 0, 1));
+  EXPECT_NEAR(glm::length(z_W - back), 0, 1e-12);
+  Primitive box;
+  box.type = PrimitiveType::kBox;
+  EXPECT_EQ(CatchGripOf(box, R_WO, back).direction, 0);
+  // the candidate normals: the direction itself, then tilted rings
+  EXPECT_EQ(CatchNormal(back, 0), back);
+  for (int i = 1; i < kCatchNormals; ++i) {
+    const Vec3 n = CatchNormal(back, i);
+    EXPECT_NEAR(glm::length(n), 1, 1e-12);
+    const double tilt = std::acos(glm::dot(n, back)) * 180 / M_PI;
+    EXPECT_NEAR(tilt, kCatchTiltsDeg[(i - 1) / kCatchAzimuths], 1e-6);
+  }
 }
 
 TEST(WristExcessDeg, IsZeroInsideAndTheLargestOvershootOutside) {

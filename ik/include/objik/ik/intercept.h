@@ -24,6 +24,7 @@
 #include <array>
 #include <vector>
 
+
 #include "objik/ik/arm_ik.h"
 #include "objik/ik/body_axes.h"
 #include "objik/ik/primitive.h"
@@ -37,6 +38,9 @@ namespace objik::ik {
 inline constexpr double kCatchPeakSpeed_mps = 6.0;
 // Shortest GRAB the catcher starts [s] (human reaction-to-contact minimum).
 inline constexpr double kMinCatchGrab_s = 0.2;
+// Release to the earliest start of a catching motion [s]: human visual
+// reaction time to a thrown object (the catcher may not start before it).
+inline constexpr double kCatchReaction_s = 0.2;
 // Palm path length over the straight distance (the pull-in of SPEC §7).
 inline constexpr double kReachPathFactor = 1.25;
 // Peak speed over mean speed of a minimum-jerk profile (15/8).
@@ -47,19 +51,25 @@ inline constexpr double kSmoothstepPeakRatio = 1.5;
 // The virtual time σ(t) the hand follows along the predicted path: the
 // hand (its contact point) is where the object will be at σ(t).
 //   t <= t_arm:          σ = sigma_ready (the hand waits at the ready point)
-//   t_arm .. t_catch:    σ' rises 0 → 1 (smoothstep), σ(t_catch) = t_catch
+//   t_arm .. t_match:    σ' rises 0 → 1 (smoothstep), σ(t_match) = t_match:
+//                        the object reaches the palm with the hand's speed
+//   t_match .. t_catch:  σ = t (hand and object move together while the
+//                        fingers finish closing around it)
 //   t_catch .. t_stop:   σ' falls 1 → 0 (smoothstep): ride-down
 //   t >= t_stop:         σ = sigma_stop
-// A smoothstep ramp has mean ½, so sigma_ready = t_catch − ½ (t_catch −
-// t_arm) and sigma_stop = t_catch + ½ (t_stop − t_catch).
+// A smoothstep ramp has mean ½, so sigma_ready = t_match − ½ (t_match −
+// t_arm) and sigma_stop = t_catch + ½ (t_stop − t_catch). t_match < 0
+// means t_match = t_catch (no matched window).
 struct CatchSchedule {
-  double t_arm = 0;    // the hand has arrived at the ready point [s]
-  double t_catch = 0;  // hand and object meet, equal velocities [s]
-  double t_stop = 0;   // the hand is at rest again [s]
+  double t_arm = 0;     // the hand has arrived at the ready point [s]
+  double t_catch = 0;   // the fingers are closed (HasGrabbed) [s]
+  double t_stop = 0;    // the hand is at rest again [s]
+  double t_match = -1;  // hand and object meet, equal velocities [s]
 
   // σ(t) [s]; `rate` (σ') and `accel` (σ'' [1/s]) when not null.
   double Sigma(double t, double* rate = nullptr, double* accel = nullptr) const;
-  double sigma_ready() const { return t_catch - 0.5 * (t_catch - t_arm); }
+  double match() const { return t_match < 0 ? t_catch : t_match; }
+  double sigma_ready() const { return match() - 0.5 * (match() - t_arm); }
   double sigma_stop() const { return t_catch + 0.5 * (t_stop - t_catch); }
 };
 
@@ -70,6 +80,63 @@ struct CatchSchedule {
 double MinGrabDuration(double distance_m,
                        double peak_speed_mps = kCatchPeakSpeed_mps,
                        double min_s = kMinCatchGrab_s);
+
+// What a catching hand can do (catch-specific, beyond the thesis): the
+// bounds of the velocity-matching corridor. A catch counts only when the
+// hand moves with the object (issue 6 §4: < 1 m/s relative), so the hand
+// must reach the object's speed and stop again inside its reach. Human
+// hands peak near 100-200 m/s² in the fastest arm motions (throwing,
+// striking); we allow the upper end, as the issue's velocity match asks
+// more of a catcher than human catching (which absorbs the impact).
+struct CatchLimits {
+  double max_accel_mps2 = 150;   // peak hand acceleration, speeding up
+  double stop_accel_mps2 = 150;  // peak deceleration of the ride-down
+  double min_stop_s = 0.05;      // shortest ride-down [s]
+  double match_s = 0.03;  // hand moves with the object before the closing [s]
+  double margin_m = 0.01;       // corridor this far inside the reach sphere
+  double min_forward_m = 0.10;  // corridor this far in front of the shoulder
+  double corridor_step_s = 0.01;  // corridor sampling in σ [s]
+};
+
+// The schedule of a catch closing at t_catch on an object moving at
+// `speed_mps`: the shortest ramp and ride-down the limits allow.
+CatchSchedule MatchSchedule(double t_catch, double speed_mps,
+                            const CatchLimits& limits);
+
+// The shortest GRAB whose closing phase (the last 1 − kArmEndFraction of
+// it, SPEC §7, where the hand follows its target frame by frame) covers the
+// schedule's ramp and match: (t_catch − t_arm) / (1 − kArmEndFraction) [s].
+double ClosingGrabDuration(const CatchSchedule& schedule);
+
+// Smallest clearance of the corridor (the path from σ_ready to σ_stop) from
+// the limits of one arm's reach: `margin_m` inside `reach` and
+// `min_forward_m` in front of the shoulder p_WS along `forward_W` (unit)
+// [m] (< 0: some of it is out of reach).
+double CorridorMargin(const BallisticPath& path, const CatchSchedule& schedule,
+                      const Sphere& reach, const Vec3& p_WS,
+                      const Vec3& forward_W, const CatchLimits& limits);
+
+// Whether a flight can be caught by a hand with `limits` on either arm
+// (shoulders at the sphere centres, body facing forward_W): some catch time
+// in [t_begin, t_end] has a corridor inside that arm's reach, and a GRAB
+// started at or after t_earliest_start makes it (its closing phase covers
+// the ramp and match; with palms given, its arm phase also brings that
+// palm to the ready point, MinGrabDuration).
+struct MatchableJob {
+  const BallisticPath* path = nullptr;  // not owned
+  std::array<Sphere, 2> arms;           // right, left reach spheres
+  Vec3 forward_W{1, 0, 0};              // body forward (unit)
+  bool has_palms = false;               // p_W_palm given
+  std::array<Vec3, 2> p_W_palm{Vec3(0.0), Vec3(0.0)};  // palms at rest [m]
+  double t_earliest_start = 0;  // [s]
+  double t_begin = 0, t_end = 0;  // catch times searched [s]
+  CatchLimits limits;
+  double peak_speed_mps = kCatchPeakSpeed_mps;  // MinGrabDuration
+  double min_grab_s = kMinCatchGrab_s;
+  double step_s = 0.01;  // catch time spacing [s]
+
+  bool Run() const;
+};
 
 // The wrist angles an arm's joints allow, in ComputeWristAngles'
 // conventions (arm_ik.h) [deg]. Default: unlimited.
@@ -104,16 +171,11 @@ struct InterceptArm {
 struct InterceptOptions {
   double peak_speed_mps = kCatchPeakSpeed_mps;  // MinGrabDuration
   double min_grab_s = kMinCatchGrab_s;          // MinGrabDuration
-  double max_accel_mps2 = 200;  // hand acceleration along the corridor
-  double stop_accel_mps2 = 80;  // mean deceleration of the ride-down
-  double min_stop_s = 0.08;     // shortest ride-down [s]
-  double margin_m = 0.01;       // corridor this far inside the sphere
-  double min_forward_m = 0.10;  // corridor this far in front of the shoulder
+  CatchLimits limits;                           // the corridor
   double min_approach_cos = -0.3;  // cos(palm normal, −incoming direction)
   double wrist_margin_deg = 5;     // wrist angles this far inside WristRange
   double step_s = 0.01;         // spacing of the candidate catch times [s]
   double horizon_s = 1.5;       // candidates up to now + horizon [s]
-  double corridor_step_s = 0.01;  // corridor sampling in σ [s]
 };
 
 // Why a plan has no catch.
@@ -128,15 +190,18 @@ struct InterceptPlan {
   InterceptStatus status = InterceptStatus::kNoFeasiblePoint;
   int arm = -1;          // index into InterceptJob::arms
   int primitive = 0;     // primitive index of the grip
+  int direction = 0;     // its catch grip's direction (catch_grip.h)
+  Vec3 back_W{0.0};      // ... and back-of-hand direction (spheres)
   CatchSchedule schedule;
-  double grab_s = 0;     // GRAB duration = t_catch − t_now [s]
+  double grab_s = 0;     // GRAB duration = t_catch − t_start [s]
+  double t_start = 0;    // latest GRAB start that makes it [s]
   Vec3 p_WO_catch{0.0};  // object at t_catch [m]
   Vec3 v_WO_catch{0.0};  // object velocity at t_catch [m/s]
   Vec3 p_WC_catch{0.0};  // contact point at t_catch [m]
   double margin_m = -1;  // smallest corridor clearance (>= 0 feasible) [m]
   double approach_cos = -1;  // palm normal vs incoming direction
   double wrist_excess_deg = 0;  // grip's wrist angles beyond the range
-  double time_slack_s = -1;     // grab_s − MinGrabDuration [s]
+  double time_slack_s = -1;     // t_start − t_now (>= 0 feasible) [s]
   double peak_accel_mps2 = 0;   // along the corridor's ramp
 
   // True when every condition holds (margin, time, acceleration, grip).

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "objik/ik/intercept.h"
 #include "objik/ik/trajectory.h"
 #include "objik/sim/scene.h"
 
@@ -76,6 +77,7 @@ inline constexpr double kDefaultReachRadius = 0.67;
 // The reach envelope of a character: a sphere around each shoulder.
 struct ReachEnvelope {
   std::array<ik::Sphere, 2> arms;  // [0] right, [1] left
+  ik::Vec3 forward_W{1, 0, 0};     // the body's forward (up × right) [1]
 
   // The first entry of `path` into either sphere during [t_begin, t_end];
   // `arm` (optional) receives 0 (right), 1 (left) or -1 (none).
@@ -120,6 +122,15 @@ struct ThrowOptions {
   double reach_radius_m = 0;    // envelope radius; <= 0: the scene's
   double miss_margin_m = 0.05;  // uncatchable paths stay this far outside
   double label_tail_s = 0.2;    // the label looks this long past arrival
+  // What a catching hand can do: a throw is catchable only if its path
+  // passes through the envelope where a hand can match its velocity
+  // (ik::IsMatchable) with a motion started after reaction_s.
+  ik::CatchLimits limits;
+  double reaction_s = ik::kCatchReaction_s;
+  // The catcher's palms before a throw (right, left) [m], when known: the
+  // hand must also get from there to the corridor in time.
+  bool has_palms = false;
+  std::array<ik::Vec3, 2> p_W_palm{ik::Vec3(0.0), ik::Vec3(0.0)};
 };
 
 // One drawn throw: the release state and its label.
@@ -133,8 +144,10 @@ struct Throw {
   ik::Vec3 w_W{0.0};          // release angular velocity, world [rad/s]
   double flight_s = 0;        // release to arrival at p_W_target [s]
   ik::Vec3 p_W_target{0.0};   // where the path is at flight_s [m]
-  // The path enters the reach envelope within flight_s + label_tail_s.
+  // The path passes through the reach envelope within flight_s +
+  // label_tail_s at a speed a hand can match there (ThrowOptions::limits).
   bool catchable = false;
+  bool enters = false;     // the path enters the envelope at all
   int arm = -1;            // first sphere entered: 0 right, 1 left, -1 none
   double enter_s = 0;      // entry time after release [s] (catchable only)
   double clearance_m = 0;  // closest approach to the envelope (< 0: inside)
