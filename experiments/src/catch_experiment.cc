@@ -62,7 +62,7 @@ void AddRow(const CatchTrialResult& r, CsvTable* table) {
                  r.margin_mm, r.approach_cos, r.palm_err_mm, r.rel_speed_mps,
                  r.rel_speed_contact_mps, r.deflection_mm, r.proxy_err_mm,
                  r.axis_err_deg, r.touch_before_ms, r.touched,
-                 r.hold_err_mm_max,
+                 r.hold_err_mm_max, r.caught ? Flag(r.hold_arm_reached) : NAN,
                  r.pred_err_300ms_mm, r.end_phase});
 }
 
@@ -146,7 +146,9 @@ class CatchExperiment final : public Experiment {
     std::unique_ptr<sim::World> world = config.LoadWorld();
     const CatcherOptions options = CatcherFor(config, world.get());
     sink->SetConfig("lead_ms", 1e3 * options.lead_s);
-    CatchTrials trials(world.get(), sim::ThrowOptions{},
+    sim::ThrowOptions throw_options;
+    if (getenv("COBJ")) throw_options.objects = {getenv("COBJ")};
+    CatchTrials trials(world.get(), throw_options,
                        static_cast<uint64_t>(config.seed), options,
                        MethodOf(config.method));
     CsvTable* table = sink->AddTable(
@@ -156,7 +158,7 @@ class CatchExperiment final : public Experiment {
          "primitive", "margin_mm", "approach_cos", "palm_err_mm",
          "rel_speed_mps", "rel_speed_contact_mps", "deflection_mm",
          "proxy_err_mm", "axis_err_deg", "touch_before_ms", "touched",
-         "hold_err_mm_max",
+         "hold_err_mm_max", "hold_arm_reached",
          "pred_err_300ms_mm", "end_phase"});
     CsvTable* paths = sink->AddTable(
         {"throw", "t_s", "actual_x_m", "actual_z_m", "predicted_x_m",

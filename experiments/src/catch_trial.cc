@@ -116,18 +116,20 @@ void CatchTrials::Close(Judge* judge, double t_release, CatchTrialResult* r) {
 }
 
 void CatchTrials::Hold(Judge* judge, CatchTrialResult* r) {
-  (void)r;
   const ik::InteractionInfo carry = framework_->Info(catcher_->carry_id());
   const ik::InteractionInfo proxy = framework_->Info(catcher_->proxy_id());
   const double err = carry.contacts.empty()
                          ? INFINITY
                          : carry.contacts[0].palm_error_m;
   judge->hold_err_max_m = std::max(judge->hold_err_max_m, err);
-  // (the error is reported, not judged: the carry places the object on
-  // the hand before the proxy's HOLD moves it, a frame behind at speed)
-  const bool ok = carry.alive && carry.places_object && proxy.alive &&
-                  proxy.reached && std::isfinite(err);
+  // held: the carry keeps the object in the closed hand (its contact
+  // within the catch tolerance of the palm). The proxy's HOLD only moves
+  // the arm; when it cannot reach its target the hand stays stretched
+  // toward it and the carry's fingers keep the grip (recorded apart)
+  const bool ok = carry.alive && carry.places_object &&
+                  err <= kCatchTolerance_m;
   if (!ok) judge->hold_failed = true;
+  if (!(proxy.alive && proxy.reached)) r->hold_arm_reached = false;
 }
 
 void CatchTrials::PredictionError(const Catcher& catcher, double t_release,
@@ -192,10 +194,19 @@ CatchTrialResult CatchTrials::RunNext(
       const ik::Vec3 vp = (judge.palm - judge.palm_prev) / judge.dt;
       const ik::InteractionInfo info = framework_->Info(catcher_->proxy_id());
       const double tc = catcher_->plan().schedule.t_catch;
+      if (tc - t < 0.012) {
+        const mjModel* m = world_->scene().model();
+        const mjData* d = world_->scene().data();
+        for (int i = 0; i < d->ncon; ++i) {
+          const int b1 = m->geom_bodyid[d->contact[i].geom1];
+          const int b2 = m->geom_bodyid[d->contact[i].geom2];
+          fprintf(stderr, "  contact %s - %s dist %.4f\n", world_->scene().BodyName(b1).c_str(), world_->scene().BodyName(b2).c_str(), d->contact[i].dist);
+        }
+      }
       if (tc - t < 0.08)
-        fprintf(stderr, "dt=%.3f vobj=%.2f %.2f %.2f vpalm=%.2f %.2f %.2f rel=%.2f proxyerr=%.1f ph=%d\n",
+        fprintf(stderr, "dt=%.3f vobj=%.2f %.2f %.2f vpalm=%.2f %.2f %.2f rel=%.2f proxyerr=%.1f ph=%d reached=%d\n",
                 t - tc, v.x, v.y, v.z, vp.x, vp.y, vp.z, glm::length(vp - v),
-                1e3 * info.contacts[0].palm_error_m, (int)info.phase);
+                1e3 * info.contacts[0].palm_error_m, (int)info.phase, (int)info.reached);
     }
     if (phase == CatchPhase::kClosed) {
       judge.t_closed = t;

@@ -61,6 +61,7 @@ struct CatchTrialResult {
                                  // this long before the closing (or the end)
   std::string touched;           // the character body it touched first
   double hold_err_mm_max = NAN;  // palm vs contact while holding
+  bool hold_arm_reached = true;  // the arm reached its target all along
   double pred_err_300ms_mm = NAN;  // catch point predicted after 300 ms
   ik::BallisticPath fit300;        // the path fitted after 300 ms
   bool has_fit300 = false;

@@ -172,7 +172,7 @@ void Catcher::Decide(double t) {
   if (w.newest().t - w[0].t < options_.min_span_s - 1e-9) return;
   const ik::InterceptJob job = Job(t);
   ik::InterceptPlan plan = job.Run();
-  if (getenv("OBJIK_CATCH_DEBUG")) {
+  if (getenv("OBJIK_CATCH_DEBUG") && !plan.ok()) {
     fprintf(stderr,
             "t=%.3f ok=%d arm=%d tc=%.3f margin=%.3f slack=%.3f acc=%.0f "
             "cos=%.2f wrist=%.1f speed=%.2f\n",
@@ -215,10 +215,24 @@ void Catcher::Recheck(double t) {
   }
 }
 
+ik::Vec3 Catcher::DrawIn(double t, const ik::Vec3& p_WO) const {
+  const ik::CatchSchedule& c = plan_.schedule;
+  if (t <= c.t_stop || !(options_.draw_in_s > 0)) return ik::Vec3(0.0);
+  const ik::Sphere& reach = envelope_.arms[plan_.arm];
+  const ik::Vec3 out = p_WO - reach.centre_W;
+  const double dist = glm::length(out);
+  const double goal = options_.draw_in_share * reach.radius;
+  if (dist <= goal) return ik::Vec3(0.0);
+  // smoothstep from the ride-down's end to the drawn-in point
+  const double u = std::min(1.0, (t - c.t_stop) / options_.draw_in_s);
+  const double s = u * u * (3 - 2 * u);
+  return -s * (dist - goal) * (out / dist);
+}
+
 void Catcher::MoveProxy(double t) {
   const double sigma = plan_.schedule.Sigma(t + options_.lead_s);
   const ik::TrajectoryState s = fit_.Predict(sigma);
-  proxy_->SetPosition(s.p_WO);
+  proxy_->SetPosition(s.p_WO + DrawIn(t, s.p_WO));
   proxy_->SetRotation(glm::normalize(s.q_WO));
   // the catch grip keeps facing the flight direction at the catch
   if (plan_.direction != 0) {

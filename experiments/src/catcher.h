@@ -19,7 +19,8 @@
 // When the fingers have closed (HasGrabbed) the host judges the contact and
 // calls TakeOver() (a CARRY of the real object on the same arm, which calls
 // IKStartCarrying) or LetGo() (nothing attached). While holding, the proxy
-// rides the hand down to rest (the schedule's last ramp).
+// rides the hand down to rest (the schedule's last ramp), then draws it
+// in toward the shoulder (CatcherOptions::draw_in_share).
 #ifndef OBJIK_EXP_SRC_CATCHER_H_
 #define OBJIK_EXP_SRC_CATCHER_H_
 
@@ -74,6 +75,11 @@ struct CatcherOptions {
   // A committed plan whose corridor is now this far outside is aborted [m].
   double abort_margin_m = 0.03;
   double lead_s = 0;         // proxy ahead of the schedule [s]
+  // After the ride-down the hand draws the caught object in toward its
+  // shoulder, to this share of the reach radius, within draw_in_s (a
+  // catcher brings the ball to the body; the held grip stays reachable).
+  double draw_in_share = 0.7;
+  double draw_in_s = 0.25;
   double give_up_s = 1.5;    // after release: stop watching [s]
   // No GRAB starts earlier after the release (the human reaction time the
   // catchable label assumes, sim::ThrowOptions::reaction_s) [s].
@@ -141,6 +147,8 @@ class Catcher {
   void Decide(double t);
   void Recheck(double t);
   void MoveProxy(double t);
+  // The proxy's offset toward the shoulder after the ride-down [m].
+  ik::Vec3 DrawIn(double t, const ik::Vec3& p_WO) const;
   ik::InterceptJob Job(double t_now) const;
 
   sim::World* world_;

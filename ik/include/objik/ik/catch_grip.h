@@ -12,6 +12,8 @@
 #ifndef OBJIK_IK_CATCH_GRIP_H_
 #define OBJIK_IK_CATCH_GRIP_H_
 
+#include <iterator>
+
 #include "objik/ik/primitive.h"
 #include "objik/ik/types.h"
 
@@ -35,9 +37,10 @@ CatchGrip CatchGripOf(const Primitive& primitive, const Quat& R_WO,
 // Candidate back-of-hand directions for a sphere's catch grip: the flight
 // direction itself, then rings tilted kCatchTiltsDeg from it (so the wrist
 // can take one of them), kCatchAzimuths per ring.
-inline constexpr double kCatchTiltsDeg[] = {20, 40};
+inline constexpr double kCatchTiltsDeg[] = {20, 40, 60, 80};
 inline constexpr int kCatchAzimuths = 8;
-inline constexpr int kCatchNormals = 1 + 2 * kCatchAzimuths;
+inline constexpr int kCatchNormals =
+    1 + static_cast<int>(std::size(kCatchTiltsDeg)) * kCatchAzimuths;
 // Candidate i in [0, kCatchNormals) around unit `incoming_W`.
 Vec3 CatchNormal(const Vec3& incoming_W, int i);
 
