@@ -41,11 +41,6 @@ CatcherOptions CatcherFor(const RunConfig& config, sim::World* world) {
   // target with under a step of lag and the proxy needs no lead
   (void)world;
   o.lead_s = 0;
-  if (getenv("CL")) o.lead_s = atof(getenv("CL"));
-  if (getenv("CA")) o.intercept.limits.max_accel_mps2 = atof(getenv("CA"));
-  if (getenv("CS")) o.intercept.limits.stop_accel_mps2 = atof(getenv("CS"));
-  if (getenv("CT")) o.intercept.limits.match_s = atof(getenv("CT"));
-  if (getenv("CM")) o.intercept.limits.margin_m = atof(getenv("CM"));
   return o;
 }
 
@@ -63,7 +58,7 @@ void AddRow(const CatchTrialResult& r, CsvTable* table) {
                  r.rel_speed_contact_mps, r.deflection_mm, r.proxy_err_mm,
                  r.axis_err_deg, r.touch_before_ms, r.touched,
                  r.hold_err_mm_max, r.caught ? Flag(r.hold_arm_reached) : NAN,
-                 r.pred_err_300ms_mm, r.end_phase});
+                 r.pred_err_300ms_mm, r.pred_bound_300ms_mm, r.end_phase});
 }
 
 void AddPathRows(const CatchTrialResult& r, CsvTable* table) {
@@ -81,7 +76,7 @@ void AddPathRows(const CatchTrialResult& r, CsvTable* table) {
 void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
   int catchable = 0, success = 0, uncatchable = 0, false_attempts = 0;
   int attempted = 0, caught = 0;
-  std::vector<double> palm, pred, reaction, rel;
+  std::vector<double> palm, pred, bound, reaction, rel;
   for (const CatchTrialResult& r : rs) {
     if (r.thrown.catchable) {
       ++catchable;
@@ -89,6 +84,7 @@ void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
       attempted += r.attempted ? 1 : 0;
       caught += r.caught ? 1 : 0;
       pred.push_back(r.pred_err_300ms_mm);
+      bound.push_back(r.pred_bound_300ms_mm);
     } else {
       ++uncatchable;
       false_attempts += r.attempted ? 1 : 0;
@@ -107,6 +103,9 @@ void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
   sink->SetMetric("intercept_err_mm_p95", Percentile(palm, 95));
   sink->SetMetric("prediction_err_mm_p95_at_300ms", Percentile(pred, 95));
   sink->SetMetric("reaction_ms_p50", Percentile(reaction, 50));
+  // the least-squares bound the prediction error is measured against
+  // (issue 6 §3: within 1.2x), p95 over the same throws
+  sink->SetMetric("prediction_bound_mm_p95_at_300ms", Percentile(bound, 95));
   // diagnostics (of catchable throws unless said)
   sink->SetMetric("attempt_fraction", ratio(attempted, catchable));
   sink->SetMetric("caught_fraction", ratio(caught, catchable));
@@ -146,9 +145,7 @@ class CatchExperiment final : public Experiment {
     std::unique_ptr<sim::World> world = config.LoadWorld();
     const CatcherOptions options = CatcherFor(config, world.get());
     sink->SetConfig("lead_ms", 1e3 * options.lead_s);
-    sim::ThrowOptions throw_options;
-    if (getenv("COBJ")) throw_options.objects = {getenv("COBJ")};
-    CatchTrials trials(world.get(), throw_options,
+    CatchTrials trials(world.get(), sim::ThrowOptions{},
                        static_cast<uint64_t>(config.seed), options,
                        MethodOf(config.method));
     CsvTable* table = sink->AddTable(
@@ -159,7 +156,7 @@ class CatchExperiment final : public Experiment {
          "rel_speed_mps", "rel_speed_contact_mps", "deflection_mm",
          "proxy_err_mm", "axis_err_deg", "touch_before_ms", "touched",
          "hold_err_mm_max", "hold_arm_reached",
-         "pred_err_300ms_mm", "end_phase"});
+         "pred_err_300ms_mm", "pred_bound_300ms_mm", "end_phase"});
     CsvTable* paths = sink->AddTable(
         {"throw", "t_s", "actual_x_m", "actual_z_m", "predicted_x_m",
          "predicted_z_m", "pred_err_mm"},

@@ -2,8 +2,6 @@
 #include "catch_trial.h"
 
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 #include <glm/geometric.hpp>
 
 #include "objik/sim/mj_math.h"
@@ -147,6 +145,8 @@ void CatchTrials::PredictionError(const Catcher& catcher, double t_release,
   const ik::Vec3 truth =
       thrower_.PathOf(r->thrown, t_release).PositionAt(t_ref);
   r->pred_err_300ms_mm = 1e3 * glm::length(fit.Predict(t_ref).p_WO - truth);
+  r->pred_bound_300ms_mm =
+      1e3 * kChi3Quantile95 * fit.PositionStdDev(t_ref, options_.sigma_m);
   r->fit300 = fit.path;
   r->has_fit300 = true;
 }
@@ -186,27 +186,6 @@ CatchTrialResult CatchTrials::RunNext(
         judge.t_touch = t;
         r.touched = world_->scene().BodyName(touched);
       }
-    }
-    if (getenv("OBJIK_CATCH_DEBUG2") && phase == CatchPhase::kReaching &&
-        std::isfinite(judge.palm_prev.x)) {
-      ik::Vec3 v, w;
-      FreeVelocity(world_->scene(), r.thrown.body, &v, &w);
-      const ik::Vec3 vp = (judge.palm - judge.palm_prev) / judge.dt;
-      const ik::InteractionInfo info = framework_->Info(catcher_->proxy_id());
-      const double tc = catcher_->plan().schedule.t_catch;
-      if (tc - t < 0.012) {
-        const mjModel* m = world_->scene().model();
-        const mjData* d = world_->scene().data();
-        for (int i = 0; i < d->ncon; ++i) {
-          const int b1 = m->geom_bodyid[d->contact[i].geom1];
-          const int b2 = m->geom_bodyid[d->contact[i].geom2];
-          fprintf(stderr, "  contact %s - %s dist %.4f\n", world_->scene().BodyName(b1).c_str(), world_->scene().BodyName(b2).c_str(), d->contact[i].dist);
-        }
-      }
-      if (tc - t < 0.08)
-        fprintf(stderr, "dt=%.3f vobj=%.2f %.2f %.2f vpalm=%.2f %.2f %.2f rel=%.2f proxyerr=%.1f ph=%d reached=%d\n",
-                t - tc, v.x, v.y, v.z, vp.x, vp.y, vp.z, glm::length(vp - v),
-                1e3 * info.contacts[0].palm_error_m, (int)info.phase, (int)info.reached);
     }
     if (phase == CatchPhase::kClosed) {
       judge.t_closed = t;

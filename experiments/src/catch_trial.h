@@ -23,8 +23,13 @@ inline constexpr double kCatchTolerance_m = 0.020;   // DLR's 2 cm
 inline constexpr double kMaxRelativeSpeed_mps = 1.0;
 // Success: caught and held this long (CONTRACT.md success_rate).
 inline constexpr double kHold_s = 0.5;
-// prediction_err_mm_p95_at_300ms: observations of the first 300 ms.
+// prediction_err_mm_p95_at_300ms: observations captured in the first
+// 300 ms (with latency, some of them are delivered later: the metric is
+// after 0.3 s of observation, as the least-squares bound is).
 inline constexpr double kPredictionAfter_s = 0.3;
+// 95 % quantile of the norm of a 3D isotropic Gaussian, in σ per axis (the
+// chi distribution with 3 degrees of freedom).
+inline constexpr double kChi3Quantile95 = 2.7955;
 // Rest before each launch, so the dynamic arm is settled [s].
 inline constexpr double kSettle_s = 0.1;
 // A throw not caught is followed this long past its target time [s].
@@ -63,6 +68,9 @@ struct CatchTrialResult {
   double hold_err_mm_max = NAN;  // palm vs contact while holding
   bool hold_arm_reached = true;  // the arm reached its target all along
   double pred_err_300ms_mm = NAN;  // catch point predicted after 300 ms
+  // The least-squares bound of that error: the 95 % quantile of the 3D
+  // error of the fit's own observations for the assumed noise [mm]
+  double pred_bound_300ms_mm = NAN;
   ik::BallisticPath fit300;        // the path fitted after 300 ms
   bool has_fit300 = false;
   std::string end_phase;

@@ -3,8 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "objik/ik/catch_grip.h"
 #include "objik/sim/errors.h"
@@ -172,15 +170,6 @@ void Catcher::Decide(double t) {
   if (w.newest().t - w[0].t < options_.min_span_s - 1e-9) return;
   const ik::InterceptJob job = Job(t);
   ik::InterceptPlan plan = job.Run();
-  if (getenv("OBJIK_CATCH_DEBUG") && !plan.ok()) {
-    fprintf(stderr,
-            "t=%.3f ok=%d arm=%d tc=%.3f margin=%.3f slack=%.3f acc=%.0f "
-            "cos=%.2f wrist=%.1f speed=%.2f\n",
-            t - t_release_, plan.ok(), plan.arm, plan.schedule.t_catch - t_release_,
-            plan.margin_m, plan.time_slack_s, plan.peak_accel_mps2,
-            plan.approach_cos, plan.wrist_excess_deg,
-            glm::length(plan.v_WO_catch));
-  }
   if (!plan.ok()) return;
   // the plan must hold with the prediction's uncertainty too
   const double sigma =

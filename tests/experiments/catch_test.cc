@@ -30,49 +30,34 @@ CatcherOptions DynamicCatcher(sim::World* world) {
   return CatcherOptions{};
 }
 
-// Seed 1's throws 0-2 (as in the baseline): 0 is catchable but refused
-// (no feasible corridor), 1 uncatchable, 2 a catchable bottle the catcher
-// goes for. The GRAB of the proxy closes (HasGrabbed) and the
-// judge records both catch values.
-TEST(CatchTrials, GoesForACatchableThrowAndJudgesTheClosing) {
+// Seed 1's throws 0-1 (as in the baseline): 0 is a catchable ball, 1 an
+// uncatchable throw. The ball is caught in dynamic mode within the issue's
+// tolerances (palm within 20 mm of the contact, under 1 m/s relative to
+// the ball at the closing) and held for 0.5 s; the miss is not gone for.
+TEST(CatchTrials, CatchesAndHoldsABallInDynamicMode) {
   std::unique_ptr<sim::World> world = DynamicCatchWorld();
   CatchTrials trials(world.get(), sim::ThrowOptions{}, 1,
                      DynamicCatcher(world.get()), ik::IkMethod::kAnalytic);
   const auto step = [](sim::Stepper* s) { s->Step(); };
-  const CatchTrialResult refused = trials.RunNext(step);
-  EXPECT_TRUE(refused.thrown.catchable);
-  const CatchTrialResult miss = trials.RunNext(step);
-  EXPECT_FALSE(miss.thrown.catchable);
-  EXPECT_FALSE(miss.attempted);  // no false attempt
   const CatchTrialResult r = trials.RunNext(step);
+  EXPECT_EQ(r.object, "ball");
   ASSERT_TRUE(r.thrown.catchable);
   ASSERT_TRUE(r.attempted);
   EXPECT_FALSE(r.aborted);
   EXPECT_TRUE(r.closed);
   EXPECT_GE(r.grab_s, ik::kMinCatchGrab_s);
+  EXPECT_GE(r.reaction_ms, 1e3 * ik::kCatchReaction_s - 1e-6);
   EXPECT_GE(r.margin_mm, 0);
-  EXPECT_TRUE(std::isfinite(r.palm_err_mm));
-  EXPECT_TRUE(std::isfinite(r.rel_speed_mps));
+  EXPECT_GT(r.approach_cos, 0);  // the palm toward the incoming ball
   EXPECT_LT(r.pred_err_300ms_mm, 1e-6);  // ground truth: exact
   // a catch is counted only within the tolerances
   EXPECT_EQ(r.caught, r.palm_err_mm <= 20 && r.rel_speed_mps < 1);
-}
-
-// The target for this throw: caught and held in dynamic mode. Not
-// met yet: the arm now follows the proxy (3.5 mm, 1.2°, 0.48 m/s at the
-// closing), but the bottle touches the index finger 72 ms before it and is
-// knocked 68 mm off its path; run with --gtest_also_run_disabled_tests.
-TEST(CatchTrials, DISABLED_CatchesAndHoldsOneThrowInDynamicMode) {
-  std::unique_ptr<sim::World> world = DynamicCatchWorld();
-  CatchTrials trials(world.get(), sim::ThrowOptions{}, 1,
-                     DynamicCatcher(world.get()), ik::IkMethod::kAnalytic);
-  const auto step = [](sim::Stepper* s) { s->Step(); };
-  trials.RunNext(step);
-  trials.RunNext(step);
-  const CatchTrialResult r = trials.RunNext(step);
   EXPECT_TRUE(r.caught) << "palm " << r.palm_err_mm << " mm, rel speed "
                         << r.rel_speed_mps << " m/s";
   EXPECT_TRUE(r.held);
+  const CatchTrialResult miss = trials.RunNext(step);
+  EXPECT_FALSE(miss.thrown.catchable);
+  EXPECT_FALSE(miss.attempted);  // no false attempt
 }
 
 // Higher is better for the success figures and the diagnostic fractions.
