@@ -3,12 +3,13 @@
 // otherwise. catch.csv has one row per throw; catch_paths.csv the actual
 // and the 300-ms-predicted paths of the first throws; the summary the
 // CONTRACT.md catch metrics plus a few diagnostics.
+#include "catch_experiment.h"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 
-#include "catch_experiment.h"
 #include "catch_trial.h"
 #include "commands.h"
 #include "objik/exp/metrics.h"
@@ -47,18 +48,38 @@ CatcherOptions CatcherFor(const RunConfig& config, sim::World* world) {
 double Flag(bool b) { return b ? 1.0 : 0.0; }
 
 void AddRow(const CatchTrialResult& r, CsvTable* table) {
-  table->AddRow({static_cast<int64_t>(r.thrown.index), r.object,
-                 Flag(r.thrown.catchable), r.thrown.flight_s, r.speed_mps,
-                 1e3 * r.thrown.clearance_m, Flag(r.attempted),
-                 Flag(r.aborted), Flag(r.closed), Flag(r.caught),
-                 Flag(r.held), r.thrown.catchable ? Flag(r.held) : NAN,
-                 r.reaction_ms, r.catch_after_s, r.grab_s,
-                 static_cast<int64_t>(r.arm), static_cast<int64_t>(r.primitive),
-                 r.margin_mm, r.approach_cos, r.palm_err_mm, r.rel_speed_mps,
-                 r.rel_speed_contact_mps, r.deflection_mm, r.proxy_err_mm,
-                 r.axis_err_deg, r.touch_before_ms, r.touched,
-                 r.hold_err_mm_max, r.caught ? Flag(r.hold_arm_reached) : NAN,
-                 r.pred_err_300ms_mm, r.pred_bound_300ms_mm, r.end_phase});
+  table->AddRow({static_cast<int64_t>(r.thrown.index),
+                 r.object,
+                 Flag(r.thrown.catchable),
+                 r.thrown.flight_s,
+                 r.speed_mps,
+                 1e3 * r.thrown.clearance_m,
+                 Flag(r.attempted),
+                 Flag(r.aborted),
+                 Flag(r.closed),
+                 Flag(r.caught),
+                 Flag(r.held),
+                 r.thrown.catchable ? Flag(r.held) : NAN,
+                 r.reaction_ms,
+                 r.catch_after_s,
+                 r.grab_s,
+                 static_cast<int64_t>(r.arm),
+                 static_cast<int64_t>(r.primitive),
+                 r.margin_mm,
+                 r.approach_cos,
+                 r.palm_err_mm,
+                 r.rel_speed_mps,
+                 r.rel_speed_contact_mps,
+                 r.deflection_mm,
+                 r.proxy_err_mm,
+                 r.axis_err_deg,
+                 r.touch_before_ms,
+                 r.touched,
+                 r.hold_err_mm_max,
+                 r.caught ? Flag(r.hold_arm_reached) : NAN,
+                 r.pred_err_300ms_mm,
+                 r.pred_bound_300ms_mm,
+                 r.end_phase});
 }
 
 void AddPathRows(const CatchTrialResult& r, CsvTable* table) {
@@ -114,15 +135,30 @@ void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
 }
 
 void AddPlots(ResultSink* sink) {
-  sink->AddPlot({"heights", "object height: actual vs predicted after 300 ms",
-                 "paths", "t_s", {"actual_z_m", "predicted_z_m"},
+  sink->AddPlot({"heights",
+                 "object height: actual vs predicted after 300 ms",
+                 "paths",
+                 "t_s",
+                 {"actual_z_m", "predicted_z_m"},
                  PlotKind::kPoints});
-  sink->AddPlot({"prediction_error", "prediction error after 300 ms [mm]",
-                 "paths", "t_s", {"pred_err_mm"}, PlotKind::kPoints});
-  sink->AddPlot({"success_vs_flight", "success (catchable throws) vs flight",
-                 "", "flight_s", {"success"}, PlotKind::kPoints});
-  sink->AddPlot({"intercept_error", "palm vs contact at the closing [mm]", "",
-                 "", {"palm_err_mm"}, PlotKind::kCdf});
+  sink->AddPlot({"prediction_error",
+                 "prediction error after 300 ms [mm]",
+                 "paths",
+                 "t_s",
+                 {"pred_err_mm"},
+                 PlotKind::kPoints});
+  sink->AddPlot({"success_vs_flight",
+                 "success (catchable throws) vs flight",
+                 "",
+                 "flight_s",
+                 {"success"},
+                 PlotKind::kPoints});
+  sink->AddPlot({"intercept_error",
+                 "palm vs contact at the closing [mm]",
+                 "",
+                 "",
+                 {"palm_err_mm"},
+                 PlotKind::kCdf});
 }
 
 class CatchExperiment final : public Experiment {
@@ -148,19 +184,42 @@ class CatchExperiment final : public Experiment {
     CatchTrials trials(world.get(), sim::ThrowOptions{},
                        static_cast<uint64_t>(config.seed), options,
                        MethodOf(config.method));
-    CsvTable* table = sink->AddTable(
-        {"throw", "object", "catchable", "flight_s", "speed_mps",
-         "clearance_mm", "attempted", "aborted", "closed", "caught", "held",
-         "success", "reaction_ms", "catch_after_s", "grab_s", "arm",
-         "primitive", "margin_mm", "approach_cos", "palm_err_mm",
-         "rel_speed_mps", "rel_speed_contact_mps", "deflection_mm",
-         "proxy_err_mm", "axis_err_deg", "touch_before_ms", "touched",
-         "hold_err_mm_max", "hold_arm_reached",
-         "pred_err_300ms_mm", "pred_bound_300ms_mm", "end_phase"});
-    CsvTable* paths = sink->AddTable(
-        {"throw", "t_s", "actual_x_m", "actual_z_m", "predicted_x_m",
-         "predicted_z_m", "pred_err_mm"},
-        "paths");
+    CsvTable* table = sink->AddTable({"throw",
+                                      "object",
+                                      "catchable",
+                                      "flight_s",
+                                      "speed_mps",
+                                      "clearance_mm",
+                                      "attempted",
+                                      "aborted",
+                                      "closed",
+                                      "caught",
+                                      "held",
+                                      "success",
+                                      "reaction_ms",
+                                      "catch_after_s",
+                                      "grab_s",
+                                      "arm",
+                                      "primitive",
+                                      "margin_mm",
+                                      "approach_cos",
+                                      "palm_err_mm",
+                                      "rel_speed_mps",
+                                      "rel_speed_contact_mps",
+                                      "deflection_mm",
+                                      "proxy_err_mm",
+                                      "axis_err_deg",
+                                      "touch_before_ms",
+                                      "touched",
+                                      "hold_err_mm_max",
+                                      "hold_arm_reached",
+                                      "pred_err_300ms_mm",
+                                      "pred_bound_300ms_mm",
+                                      "end_phase"});
+    CsvTable* paths =
+        sink->AddTable({"throw", "t_s", "actual_x_m", "actual_z_m",
+                        "predicted_x_m", "predicted_z_m", "pred_err_mm"},
+                       "paths");
     std::vector<CatchTrialResult> results;
     for (int i = 0; i < config.trials; ++i) {
       results.push_back(

@@ -97,8 +97,8 @@ void CatchTrials::Close(Judge* judge, double t_release, CatchTrialResult* r) {
   r->axis_err_deg = c.axis_error_deg;
   const double t = world_->stepper().time();
   r->deflection_mm =
-      1e3 * glm::length(p_WO - thrower_.PathOf(r->thrown, t_release)
-                                   .PositionAt(t));
+      1e3 *
+      glm::length(p_WO - thrower_.PathOf(r->thrown, t_release).PositionAt(t));
   r->rel_speed_mps = glm::length(v_palm - v_WO);
   r->rel_speed_contact_mps =
       glm::length(v_palm - (v_WO + glm::cross(w_W, p_WC - p_WO)));
@@ -116,16 +116,15 @@ void CatchTrials::Close(Judge* judge, double t_release, CatchTrialResult* r) {
 void CatchTrials::Hold(Judge* judge, CatchTrialResult* r) {
   const ik::InteractionInfo carry = framework_->Info(catcher_->carry_id());
   const ik::InteractionInfo proxy = framework_->Info(catcher_->proxy_id());
-  const double err = carry.contacts.empty()
-                         ? INFINITY
-                         : carry.contacts[0].palm_error_m;
+  const double err =
+      carry.contacts.empty() ? INFINITY : carry.contacts[0].palm_error_m;
   judge->hold_err_max_m = std::max(judge->hold_err_max_m, err);
   // held: the carry keeps the object in the closed hand (its contact
   // within the catch tolerance of the palm). The proxy's HOLD only moves
   // the arm; when it cannot reach its target the hand stays stretched
   // toward it and the carry's fingers keep the grip (recorded apart)
-  const bool ok = carry.alive && carry.places_object &&
-                  err <= kCatchTolerance_m;
+  const bool ok =
+      carry.alive && carry.places_object && err <= kCatchTolerance_m;
   if (!ok) judge->hold_failed = true;
   if (!(proxy.alive && proxy.reached)) r->hold_arm_reached = false;
 }
@@ -139,9 +138,9 @@ void CatchTrials::PredictionError(const Catcher& catcher, double t_release,
   }
   const ik::TrajectoryFit fit = ik::Fit(early, catcher.fit_options());
   if (!fit.ok()) return;
-  const double t_ref = t_release + (std::isnan(r->catch_after_s)
-                                        ? r->thrown.flight_s
-                                        : r->catch_after_s);
+  const double t_ref =
+      t_release +
+      (std::isnan(r->catch_after_s) ? r->thrown.flight_s : r->catch_after_s);
   const ik::Vec3 truth =
       thrower_.PathOf(r->thrown, t_release).PositionAt(t_ref);
   r->pred_err_300ms_mm = 1e3 * glm::length(fit.Predict(t_ref).p_WO - truth);

@@ -19,7 +19,7 @@
 namespace objik::exp {
 
 // A catch counts only within these at the closing (issue 6 §4).
-inline constexpr double kCatchTolerance_m = 0.020;   // DLR's 2 cm
+inline constexpr double kCatchTolerance_m = 0.020;  // DLR's 2 cm
 inline constexpr double kMaxRelativeSpeed_mps = 1.0;
 // Success: caught and held this long (CONTRACT.md success_rate).
 inline constexpr double kHold_s = 0.5;
@@ -41,37 +41,37 @@ inline constexpr int kPathEverySteps = 5;
 struct CatchTrialResult {
   sim::Throw thrown;
   std::string object;
-  double speed_mps = 0;         // object speed at its target time
-  bool attempted = false;       // the arm went for it
-  bool aborted = false;         // ... and gave up before the closing
-  bool closed = false;          // fingers closed (HasGrabbed on the proxy)
-  bool caught = false;          // within kCatchTolerance_m and speed
-  bool held = false;            // kept kHold_s after the catch
-  double reaction_ms = NAN;     // release to the GRAB's start
-  double catch_after_s = NAN;   // planned catch time after release
-  double grab_s = NAN;          // GRAB duration
-  int arm = -1;                 // 0 right, 1 left
+  double speed_mps = 0;        // object speed at its target time
+  bool attempted = false;      // the arm went for it
+  bool aborted = false;        // ... and gave up before the closing
+  bool closed = false;         // fingers closed (HasGrabbed on the proxy)
+  bool caught = false;         // within kCatchTolerance_m and speed
+  bool held = false;           // kept kHold_s after the catch
+  double reaction_ms = NAN;    // release to the GRAB's start
+  double catch_after_s = NAN;  // planned catch time after release
+  double grab_s = NAN;         // GRAB duration
+  int arm = -1;                // 0 right, 1 left
   int primitive = -1;
-  double margin_mm = NAN;       // corridor margin of the committed plan
-  double approach_cos = NAN;    // its palm normal vs the incoming object
-  double palm_err_mm = NAN;     // palm vs object contact at the closing
-  double rel_speed_mps = NAN;   // palm vs object velocity at the closing
+  double margin_mm = NAN;              // corridor margin of the committed plan
+  double approach_cos = NAN;           // its palm normal vs the incoming object
+  double palm_err_mm = NAN;            // palm vs object contact at the closing
+  double rel_speed_mps = NAN;          // palm vs object velocity at the closing
   double rel_speed_contact_mps = NAN;  // vs the contact point's velocity
-  double deflection_mm = NAN;   // object off its free flight at the closing
-                                // (it touched the hand or arm before)
-  double proxy_err_mm = NAN;  // palm vs the proxy's contact at the closing
-                              // (the arm's own tracking error)
-  double axis_err_deg = NAN;  // hand axes vs the proxy's contact frame
-  double touch_before_ms = NAN;  // the object first touched the character
-                                 // this long before the closing (or the end)
-  std::string touched;           // the character body it touched first
-  double hold_err_mm_max = NAN;  // palm vs contact while holding
-  bool hold_arm_reached = true;  // the arm reached its target all along
+  double deflection_mm = NAN;      // object off its free flight at the closing
+                                   // (it touched the hand or arm before)
+  double proxy_err_mm = NAN;       // palm vs the proxy's contact at the closing
+                                   // (the arm's own tracking error)
+  double axis_err_deg = NAN;       // hand axes vs the proxy's contact frame
+  double touch_before_ms = NAN;    // the object first touched the character
+                                   // this long before the closing (or the end)
+  std::string touched;             // the character body it touched first
+  double hold_err_mm_max = NAN;    // palm vs contact while holding
+  bool hold_arm_reached = true;    // the arm reached its target all along
   double pred_err_300ms_mm = NAN;  // catch point predicted after 300 ms
   // The least-squares bound of that error: the 95 % quantile of the 3D
   // error of the fit's own observations for the assumed noise [mm]
   double pred_bound_300ms_mm = NAN;
-  ik::BallisticPath fit300;        // the path fitted after 300 ms
+  ik::BallisticPath fit300;  // the path fitted after 300 ms
   bool has_fit300 = false;
   std::string end_phase;
   // actual object positions (t, x, y, z) every kPathEverySteps in flight
@@ -82,9 +82,8 @@ struct CatchTrialResult {
 class CatchTrials {
  public:
   // Throws sim::SceneError when the scene has no thrown objects.
-  CatchTrials(sim::World* world, const sim::ThrowOptions& throws,
-              uint64_t seed, const CatcherOptions& catcher,
-              ik::IkMethod method);
+  CatchTrials(sim::World* world, const sim::ThrowOptions& throws, uint64_t seed,
+              const CatcherOptions& catcher, ik::IkMethod method);
   ~CatchTrials();
 
   // Runs the next throw; `step` advances the stepper once (the driver's

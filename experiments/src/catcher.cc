@@ -65,13 +65,12 @@ Catcher::Catcher(sim::World* world, ik::Framework* framework,
   }
   character_ = world_->characters()[0].get();
   ik::IdentifyOptions identify;
-  identify.hand_thickness =
-      world_->scene().Numeric("objik_hand_thickness", 0);
+  identify.hand_thickness = world_->scene().Numeric("objik_hand_thickness", 0);
   skeleton_ = ik::IdentifySkeleton(*character_, identify);
   if (!skeleton_.ok) {
-    throw sim::SceneError("scene '" + world_->scene().path() +
-                          "': catcher skeleton not identified: " +
-                          skeleton_.reason);
+    throw sim::SceneError(
+        "scene '" + world_->scene().path() +
+        "': catcher skeleton not identified: " + skeleton_.reason);
   }
   for (ik::Arm arm : {ik::Arm::kRight, ik::Arm::kLeft}) {
     rigs_[ik::ArmIndex(arm)] =
@@ -155,8 +154,7 @@ void Catcher::BeforeIk(double t) {
     Decide(t);
   }
   if (phase_ == CatchPhase::kReaching && fit_.ok() && due) Recheck(t);
-  if (phase_ == CatchPhase::kWatching &&
-      t - t_release_ > options_.give_up_s) {
+  if (phase_ == CatchPhase::kWatching && t - t_release_ > options_.give_up_s) {
     phase_ = CatchPhase::kRefused;
   }
   if (phase_ == CatchPhase::kReaching || phase_ == CatchPhase::kHolding) {
@@ -185,10 +183,9 @@ void Catcher::Decide(double t) {
   // one step more makes the fingers close at the catch time
   const double dt = world_->scene().timestep();
   const ik::Arm arm = job.arms[plan.arm].arm;
-  proxy_id_ = framework_->NewInteraction(character_, proxy_.get(),
-                                         plan_.grab_s + dt, arm,
-                                         ik::Action::kGrab, plan.primitive,
-                                         plan.direction);
+  proxy_id_ = framework_->NewInteraction(
+      character_, proxy_.get(), plan_.grab_s + dt, arm, ik::Action::kGrab,
+      plan.primitive, plan.direction);
   phase_ = proxy_id_ >= 0 ? CatchPhase::kReaching : CatchPhase::kRefused;
 }
 
@@ -225,11 +222,10 @@ void Catcher::MoveProxy(double t) {
   proxy_->SetRotation(glm::normalize(s.q_WO));
   // the catch grip keeps facing the flight direction at the catch
   if (plan_.direction != 0) {
-    proxy_->SetPrimitive(
-        plan_.primitive,
-        ik::CatchGripOf(object_->Primitives()[plan_.primitive],
-                        proxy_->Rotation(), plan_.back_W)
-            .primitive);
+    proxy_->SetPrimitive(plan_.primitive,
+                         ik::CatchGripOf(object_->Primitives()[plan_.primitive],
+                                         proxy_->Rotation(), plan_.back_W)
+                             .primitive);
   }
 }
 

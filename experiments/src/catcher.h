@@ -69,18 +69,18 @@ struct CatcherOptions {
   // clear the corridor by confidence_sigmas × the predicted σ at t_catch.
   double sigma_m = 0;
   double confidence_sigmas = 2.5;
-  int min_observations = 3;  // before the first decision
-  double min_span_s = 0;     // observations must span this [s]
+  int min_observations = 3;      // before the first decision
+  double min_span_s = 0;         // observations must span this [s]
   double decide_every_s = 0.01;  // decisions (and re-checks) at most this often
   // A committed plan whose corridor is now this far outside is aborted [m].
   double abort_margin_m = 0.03;
-  double lead_s = 0;         // proxy ahead of the schedule [s]
+  double lead_s = 0;  // proxy ahead of the schedule [s]
   // After the ride-down the hand draws the caught object in toward its
   // shoulder, to this share of the reach radius, within draw_in_s (a
   // catcher brings the ball to the body; the held grip stays reachable).
   double draw_in_share = 0.7;
   double draw_in_s = 0.25;
-  double give_up_s = 1.5;    // after release: stop watching [s]
+  double give_up_s = 1.5;  // after release: stop watching [s]
   // No GRAB starts earlier after the release (the human reaction time the
   // catchable label assumes, sim::ThrowOptions::reaction_s) [s].
   double reaction_s = ik::kCatchReaction_s;

@@ -25,8 +25,8 @@ Vec3 CatchNormal(const Vec3& incoming_W, int i) {
   const double tilt = kCatchTiltsDeg[ring] * M_PI / 180;
   const double azimuth = 2 * M_PI * ((i - 1) % kCatchAzimuths) / kCatchAzimuths;
   // two unit vectors perpendicular to incoming_W
-  const Vec3 helper = std::abs(incoming_W.z) < 0.9 ? Vec3(0, 0, 1)
-                                                   : Vec3(1, 0, 0);
+  const Vec3 helper =
+      std::abs(incoming_W.z) < 0.9 ? Vec3(0, 0, 1) : Vec3(1, 0, 0);
   const Vec3 u = glm::normalize(glm::cross(incoming_W, helper));
   const Vec3 w = glm::cross(incoming_W, u);
   const Vec3 side = std::cos(azimuth) * u + std::sin(azimuth) * w;

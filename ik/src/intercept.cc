@@ -33,8 +33,7 @@ bool Finite(const Vec3& v) {
 }
 
 // Clearance of a point from one arm's reach limits (< 0 outside) [m].
-double Clearance(const InterceptArm& a, const CatchLimits& l,
-                 const Vec3& p_W) {
+double Clearance(const InterceptArm& a, const CatchLimits& l, const Vec3& p_W) {
   const double inside =
       a.reach.radius - l.margin_m - glm::length(p_W - a.reach.centre_W);
   const double ahead = glm::dot(p_W - a.p_WS, a.axes.forward) - l.min_forward_m;
@@ -164,8 +163,7 @@ double CatchSchedule::Sigma(double t, double* rate, double* accel) const {
   return s;
 }
 
-double MinGrabDuration(double distance_m, double peak_speed_mps,
-                       double min_s) {
+double MinGrabDuration(double distance_m, double peak_speed_mps, double min_s) {
   const double arm_s = kMinimumJerkPeakRatio * kReachPathFactor *
                        std::max(distance_m, 0.0) / peak_speed_mps;
   return std::max(min_s, arm_s / kArmEndFraction);
@@ -188,8 +186,7 @@ bool InterceptJob::Validate() const {
   const CatchLimits& l = o.limits;
   return o.step_s > 0 && l.corridor_step_s > 0 && o.peak_speed_mps > 0 &&
          l.match_s >= 0 && l.min_stop_s >= 0 && l.stop_accel_mps2 > 0 &&
-         l.max_accel_mps2 > 0 && o.horizon_s > 0 &&
-         std::isfinite(t_now);
+         l.max_accel_mps2 > 0 && o.horizon_s > 0 && std::isfinite(t_now);
 }
 
 InterceptPlan InterceptJob::Evaluate(int arm, double t_catch) const {
@@ -210,26 +207,25 @@ InterceptPlan InterceptJob::Evaluate(int arm, double t_catch) const {
   c = MatchSchedule(t_catch, speed, o.limits);
   plan.p_WO_catch = s.p_WO;
   plan.v_WO_catch = s.v_WO;
-  plan.peak_accel_mps2 = kSmoothstepPeakRatio * speed /
-                         std::max(c.match() - c.t_arm, 1e-6);
+  plan.peak_accel_mps2 =
+      kSmoothstepPeakRatio * speed / std::max(c.match() - c.t_arm, 1e-6);
   plan.p_WC_catch = s.p_WO;
   const Vec3 ready = fit->path.PositionAt(c.sigma_ready());
-  plan.grab_s = std::max(
-      MinGrabDuration(glm::length(ready - a.p_W_palm), o.peak_speed_mps,
-                      o.min_grab_s),
-      ClosingGrabDuration(c));
+  plan.grab_s = std::max(MinGrabDuration(glm::length(ready - a.p_W_palm),
+                                         o.peak_speed_mps, o.min_grab_s),
+                         ClosingGrabDuration(c));
   plan.t_start = t_catch - plan.grab_s;
   plan.time_slack_s = plan.t_start - t_now;
   // cheap checks first: time, corridor; then the grip
-  plan.margin_m = CorridorMargin(fit->path, c, a.reach, a.p_WS,
-                                 a.axes.forward, o.limits);
+  plan.margin_m =
+      CorridorMargin(fit->path, c, a.reach, a.p_WS, a.axes.forward, o.limits);
   if (plan.time_slack_s < 0 || plan.margin_m < 0) return plan;
   if (!BestGrip(*this, a, s, &plan)) {
     plan.approach_cos = -2;
     return plan;
   }
-  plan.margin_m = std::min(plan.margin_m, Clearance(a, o.limits,
-                                                    plan.p_WC_catch));
+  plan.margin_m =
+      std::min(plan.margin_m, Clearance(a, o.limits, plan.p_WC_catch));
   if (plan.margin_m >= 0 && plan.approach_cos >= o.min_approach_cos) {
     plan.status = InterceptStatus::kOk;
   }
@@ -248,9 +244,8 @@ InterceptPlan InterceptJob::Run() const {
   for (int arm = 0; arm < arm_count; ++arm) {
     for (double t = first; t <= last + 1e-9; t += options.step_s) {
       const InterceptPlan p = Evaluate(arm, t);
-      const bool better =
-          !have_best || (p.ok() && !best.ok()) ||
-          (p.ok() == best.ok() && Score(p) > Score(best));
+      const bool better = !have_best || (p.ok() && !best.ok()) ||
+                          (p.ok() == best.ok() && Score(p) > Score(best));
       if (better) {
         best = p;
         have_best = true;

@@ -17,9 +17,9 @@ CatchSchedule MatchSchedule(double t_catch, double speed_mps,
   c.t_catch = t_catch;
   c.t_match = t_catch - limits.match_s;
   c.t_arm = c.t_match - kSmoothstepPeakRatio * speed / limits.max_accel_mps2;
-  c.t_stop = t_catch + std::max(limits.min_stop_s, kSmoothstepPeakRatio *
-                                                       speed /
-                                                       limits.stop_accel_mps2);
+  c.t_stop =
+      t_catch + std::max(limits.min_stop_s,
+                         kSmoothstepPeakRatio * speed / limits.stop_accel_mps2);
   return c;
 }
 
@@ -32,7 +32,8 @@ double CorridorMargin(const BallisticPath& path, const CatchSchedule& schedule,
                       const Vec3& forward_W, const CatchLimits& limits) {
   double margin = 1e9;
   const double end = schedule.sigma_stop();
-  for (double sigma = schedule.sigma_ready();; sigma += limits.corridor_step_s) {
+  for (double sigma = schedule.sigma_ready();;
+       sigma += limits.corridor_step_s) {
     sigma = std::min(sigma, end);
     const Vec3 p = path.PositionAt(sigma);
     const double inside =
@@ -54,10 +55,9 @@ bool MatchableJob::Run() const {
     const Vec3 ready = path->PositionAt(c.sigma_ready());
     for (int i = 0; i < 2; ++i) {
       const Sphere& s = arms[i];
-      if (has_palms &&
-          t - MinGrabDuration(glm::length(ready - p_W_palm[i]),
-                              peak_speed_mps, min_grab_s) <
-              t_earliest_start) {
+      if (has_palms && t - MinGrabDuration(glm::length(ready - p_W_palm[i]),
+                                           peak_speed_mps, min_grab_s) <
+                           t_earliest_start) {
         continue;
       }
       if (CorridorMargin(*path, c, s, s.centre_W, forward_W, limits) >= 0) {

@@ -48,7 +48,7 @@ TEST(CatchTrials, CatchesAndHoldsABallInDynamicMode) {
   EXPECT_GE(r.grab_s, ik::kMinCatchGrab_s);
   EXPECT_GE(r.reaction_ms, 1e3 * ik::kCatchReaction_s - 1e-6);
   EXPECT_GE(r.margin_mm, 0);
-  EXPECT_GT(r.approach_cos, 0);  // the palm toward the incoming ball
+  EXPECT_GT(r.approach_cos, 0);          // the palm toward the incoming ball
   EXPECT_LT(r.pred_err_300ms_mm, 1e-6);  // ground truth: exact
   // a catch is counted only within the tolerances
   EXPECT_EQ(r.caught, r.palm_err_mm <= 20 && r.rel_speed_mps < 1);

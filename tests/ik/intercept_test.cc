@@ -2,8 +2,6 @@
 // refusal of uncatchable throws, and the catch schedule.
 #include "objik/ik/intercept.h"
 
-#include "objik/ik/catch_grip.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +9,7 @@
 #include <glm/geometric.hpp>
 
 #include "arm_ik_test_rig.h"
+#include "objik/ik/catch_grip.h"
 #include "objik/ik/reach_motion.h"
 
 namespace objik::ik {
@@ -48,8 +47,8 @@ TrajectoryFit FlightThrough(const Vec3& p_release, const Vec3& p_target,
   path.p0_W = p_release;
   const Vec3 g = path.model.g_W;
   const double dt = path.model.dt;
-  path.v0_W = (p_target - p_release - 0.5 * flight_s * (flight_s + dt) * g) /
-              flight_s;
+  path.v0_W =
+      (p_target - p_release - 0.5 * flight_s * (flight_s + dt) * g) / flight_s;
   ObservationWindow window(64);
   for (int n = 0; n <= 50; ++n) {
     Observation o;
@@ -114,9 +113,8 @@ TEST(InterceptJob, ChoosesAFeasiblePointInsideReach) {
   const InterceptPlan plan = job.Run();
   ASSERT_TRUE(plan.ok()) << "margin " << plan.margin_m << " slack "
                          << plan.time_slack_s << " accel "
-                         << plan.peak_accel_mps2 << " cos "
-                         << plan.approach_cos << " t "
-                         << plan.schedule.t_catch;
+                         << plan.peak_accel_mps2 << " cos " << plan.approach_cos
+                         << " t " << plan.schedule.t_catch;
   EXPECT_EQ(plan.arm, 0);
   const InterceptArm& a = job.arms[0];
   EXPECT_LE(glm::length(plan.p_WO_catch - a.reach.centre_W),
@@ -134,9 +132,9 @@ TEST(InterceptJob, ChoosesAFeasiblePointInsideReach) {
   EXPECT_GE(plan.grab_s, MinGrabDuration(glm::length(ready - a.p_W_palm)));
   // the closing phase holds the ramp and the match
   EXPECT_GE(plan.grab_s, ClosingGrabDuration(plan.schedule) - 1e-12);
-  EXPECT_LT(glm::length(plan.p_WO_catch -
-                        fit.path.PositionAt(plan.schedule.t_catch)),
-            1e-12);
+  EXPECT_LT(
+      glm::length(plan.p_WO_catch - fit.path.PositionAt(plan.schedule.t_catch)),
+      1e-12);
 }
 
 TEST(InterceptJob, RefusesAThrowThatMissesTheEnvelope) {
@@ -176,8 +174,7 @@ TEST(InterceptJob, TurnsThePalmOfABallGripToTheIncomingBall) {
   ASSERT_TRUE(plan.ok());
   EXPECT_EQ(plan.direction, 1);
   EXPECT_GT(plan.approach_cos, 0.99);
-  EXPECT_NEAR(glm::dot(plan.back_W, glm::normalize(plan.v_WO_catch)), 1,
-              1e-9);
+  EXPECT_NEAR(glm::dot(plan.back_W, glm::normalize(plan.v_WO_catch)), 1, 1e-9);
 }
 
 TEST(InterceptJob, RefusesAThrowTooFastForTheHandToMatch) {
@@ -218,8 +215,8 @@ TEST(MatchSchedule, TakesTheShortestRampAndStopTheLimitsAllow) {
     peak = std::max(peak, 6.0 * accel);
   }
   EXPECT_NEAR(peak, l.max_accel_mps2, 1.0);
-  EXPECT_NEAR(ClosingGrabDuration(c),
-              (1.0 - c.t_arm) / (1 - kArmEndFraction), 1e-12);
+  EXPECT_NEAR(ClosingGrabDuration(c), (1.0 - c.t_arm) / (1 - kArmEndFraction),
+              1e-12);
 }
 
 TEST(MatchableJob, AcceptsASlowLobAndRejectsAFastThrowAndAMiss) {
@@ -237,8 +234,8 @@ TEST(MatchableJob, AcceptsASlowLobAndRejectsAFastThrowAndAMiss) {
       FlightThrough(Vec3(2.2, -0.2, 1.6), Vec3(0.35, -0.2, 1.35), 1.1)));
   EXPECT_FALSE(matchable(
       FlightThrough(Vec3(5.0, -0.2, 1.45), Vec3(0.35, -0.2, 1.40), 0.33)));
-  EXPECT_FALSE(matchable(
-      FlightThrough(Vec3(3, -1.2, 1.5), Vec3(0.3, -1.17, 1.4), 0.9)));
+  EXPECT_FALSE(
+      matchable(FlightThrough(Vec3(3, -1.2, 1.5), Vec3(0.3, -1.17, 1.4), 0.9)));
 }
 
 TEST(CatchGripOf, PutsASpheresNormalAlongTheBackAndLeavesOthersAlone) {

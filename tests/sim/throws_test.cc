@@ -153,6 +153,38 @@ TEST_F(MujocoTest, ThrowsStartFarFlyLongEnoughAndKeepTheShare) {
   EXPECT_NE(other.Next().p_WO, Thrower(&scene, options, 42).Next().p_WO);
 }
 
+// The label (issue 6 §1, throws.h): a catchable throw enters the envelope
+// at a speed the hand can match there (ik::MatchableJob with the options'
+// limits); asking the hand for twice its acceleration makes fewer of the
+// same geometric throws catchable, never more.
+TEST_F(MujocoTest, CatchableThrowsPassWhereTheHandCanMatchTheirSpeed) {
+  Scene& scene = LoadFile("scenes/catch.xml");
+  ThrowOptions options;
+  options.catchable_share = 1.0;
+  Thrower thrower(&scene, options, 7);
+  const ReachEnvelope& envelope = thrower.envelope();
+  EXPECT_NEAR(envelope.forward_W.x, 1, 1e-6);  // the character faces +x
+  int weaker_catchable = 0;
+  for (int i = 0; i < 30; ++i) {
+    const Throw t = thrower.Next();
+    ASSERT_TRUE(t.catchable);
+    EXPECT_TRUE(t.enters);
+    const ik::BallisticPath path = thrower.PathOf(t, 0.0);
+    ik::MatchableJob job;
+    job.path = &path;
+    job.arms = envelope.arms;
+    job.forward_W = envelope.forward_W;
+    job.t_earliest_start = options.reaction_s;
+    job.t_end = t.flight_s + options.label_tail_s;
+    job.limits = options.limits;
+    EXPECT_TRUE(job.Run()) << "throw " << i;
+    job.limits.max_accel_mps2 /= 2;
+    job.limits.stop_accel_mps2 /= 2;
+    weaker_catchable += job.Run();
+  }
+  EXPECT_LT(weaker_catchable, 30);
+}
+
 TEST_F(MujocoTest, ThrowerRejectsAnObjectWithItsMassOffCentre) {
   Scene& scene = Load(R"(
 <mujoco>

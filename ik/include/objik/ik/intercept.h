@@ -24,7 +24,6 @@
 #include <array>
 #include <vector>
 
-
 #include "objik/ik/arm_ik.h"
 #include "objik/ik/body_axes.h"
 #include "objik/ik/primitive.h"
@@ -92,9 +91,9 @@ struct CatchLimits {
   double max_accel_mps2 = 150;   // peak hand acceleration, speeding up
   double stop_accel_mps2 = 150;  // peak deceleration of the ride-down
   double min_stop_s = 0.05;      // shortest ride-down [s]
-  double match_s = 0.03;  // hand moves with the object before the closing [s]
-  double margin_m = 0.01;       // corridor this far inside the reach sphere
-  double min_forward_m = 0.10;  // corridor this far in front of the shoulder
+  double match_s = 0.03;   // hand moves with the object before the closing [s]
+  double margin_m = 0.01;  // corridor this far inside the reach sphere
+  double min_forward_m = 0.10;    // corridor this far in front of the shoulder
   double corridor_step_s = 0.01;  // corridor sampling in σ [s]
 };
 
@@ -128,7 +127,7 @@ struct MatchableJob {
   Vec3 forward_W{1, 0, 0};              // body forward (unit)
   bool has_palms = false;               // p_W_palm given
   std::array<Vec3, 2> p_W_palm{Vec3(0.0), Vec3(0.0)};  // palms at rest [m]
-  double t_earliest_start = 0;  // [s]
+  double t_earliest_start = 0;                         // [s]
   double t_begin = 0, t_end = 0;  // catch times searched [s]
   CatchLimits limits;
   double peak_speed_mps = kCatchPeakSpeed_mps;  // MinGrabDuration
@@ -174,8 +173,8 @@ struct InterceptOptions {
   CatchLimits limits;                           // the corridor
   double min_approach_cos = -0.3;  // cos(palm normal, −incoming direction)
   double wrist_margin_deg = 5;     // wrist angles this far inside WristRange
-  double step_s = 0.01;         // spacing of the candidate catch times [s]
-  double horizon_s = 1.5;       // candidates up to now + horizon [s]
+  double step_s = 0.01;            // spacing of the candidate catch times [s]
+  double horizon_s = 1.5;          // candidates up to now + horizon [s]
 };
 
 // Why a plan has no catch.
@@ -188,17 +187,17 @@ enum class InterceptStatus {
 // One evaluated (arm, catch time) pair.
 struct InterceptPlan {
   InterceptStatus status = InterceptStatus::kNoFeasiblePoint;
-  int arm = -1;          // index into InterceptJob::arms
-  int primitive = 0;     // primitive index of the grip
-  int direction = 0;     // its catch grip's direction (catch_grip.h)
-  Vec3 back_W{0.0};      // ... and back-of-hand direction (spheres)
+  int arm = -1;       // index into InterceptJob::arms
+  int primitive = 0;  // primitive index of the grip
+  int direction = 0;  // its catch grip's direction (catch_grip.h)
+  Vec3 back_W{0.0};   // ... and back-of-hand direction (spheres)
   CatchSchedule schedule;
-  double grab_s = 0;     // GRAB duration = t_catch − t_start [s]
-  double t_start = 0;    // latest GRAB start that makes it [s]
-  Vec3 p_WO_catch{0.0};  // object at t_catch [m]
-  Vec3 v_WO_catch{0.0};  // object velocity at t_catch [m/s]
-  Vec3 p_WC_catch{0.0};  // contact point at t_catch [m]
-  double margin_m = -1;  // smallest corridor clearance (>= 0 feasible) [m]
+  double grab_s = 0;         // GRAB duration = t_catch − t_start [s]
+  double t_start = 0;        // latest GRAB start that makes it [s]
+  Vec3 p_WO_catch{0.0};      // object at t_catch [m]
+  Vec3 v_WO_catch{0.0};      // object velocity at t_catch [m/s]
+  Vec3 p_WC_catch{0.0};      // contact point at t_catch [m]
+  double margin_m = -1;      // smallest corridor clearance (>= 0 feasible) [m]
   double approach_cos = -1;  // palm normal vs incoming direction
   double wrist_excess_deg = 0;  // grip's wrist angles beyond the range
   double time_slack_s = -1;     // t_start − t_now (>= 0 feasible) [s]
@@ -212,9 +211,9 @@ struct InterceptPlan {
 struct InterceptJob {
   const TrajectoryFit* fit = nullptr;  // ok() fit of the flight, not owned
   const std::vector<Primitive>* primitives = nullptr;  // object's, not owned
-  std::array<InterceptArm, 2> arms;  // right, left
-  int arm_count = 2;                 // 1 = only arms[0]
-  double t_now = 0;                  // [s]
+  std::array<InterceptArm, 2> arms;                    // right, left
+  int arm_count = 2;                                   // 1 = only arms[0]
+  double t_now = 0;                                    // [s]
   InterceptOptions options;
 
   // Non-null fit with ok(), at least one primitive, 1 <= arm_count <= 2,
