@@ -215,10 +215,28 @@ ik::Vec3 Catcher::DrawIn(double t, const ik::Vec3& p_WO) const {
   return -s * (dist - goal) * (out / dist);
 }
 
+ik::Vec3 Catcher::Lateral(double t, double sigma) const {
+  const ik::CatchSchedule& c = plan_.schedule;
+  const ik::Primitive& p = object_->Primitives()[plan_.primitive];
+  if (p.type == ik::PrimitiveType::kSphere || t >= c.match()) {
+    return ik::Vec3(0.0);
+  }
+  // the open hand's clearance shrinks to 0 over the ramp (smoothstep); a
+  // palm turned away from the flight (approach cos < 0) also stays clear of
+  // the path's part the object still has to cover, σ − t
+  const double ramp = c.match() - c.t_arm;
+  const double u = ramp > 0 ? std::clamp((t - c.t_arm) / ramp, 0.0, 1.0) : 1;
+  const double speed = glm::length(plan_.v_WO_catch);
+  const double ahead =
+      std::max(0.0, -plan_.approach_cos) * speed * std::max(0.0, sigma - t);
+  const double d = options_.lateral_m * (1 - u * u * (3 - 2 * u)) + ahead;
+  return d * plan_.hand_back_W;
+}
+
 void Catcher::MoveProxy(double t) {
   const double sigma = plan_.schedule.Sigma(t + options_.lead_s);
   const ik::TrajectoryState s = fit_.Predict(sigma);
-  proxy_->SetPosition(s.p_WO + DrawIn(t, s.p_WO));
+  proxy_->SetPosition(s.p_WO + DrawIn(t, s.p_WO) + Lateral(t, sigma));
   proxy_->SetRotation(glm::normalize(s.q_WO));
   // the catch grip keeps facing the flight direction at the catch
   if (plan_.direction != 0) {
@@ -236,11 +254,19 @@ void Catcher::AfterIk(double t) {
   }
 }
 
+int Catcher::CarryDirection() const {
+  // a cylinder keeps the caught thumb direction; the sphere's catch normal
+  // is the proxy's own (the carried ball keeps its orientation: 0)
+  const ik::Primitive& p = object_->Primitives()[plan_.primitive];
+  return p.type == ik::PrimitiveType::kCylinder ? plan_.direction : 0;
+}
+
 void Catcher::TakeOver() {
   if (phase_ != CatchPhase::kClosed) return;
   const ik::Arm arm = plan_.arm == 0 ? ik::Arm::kRight : ik::Arm::kLeft;
   carry_id_ = framework_->NewInteraction(character_, object_, 0.0, arm,
-                                         ik::Action::kCarry, plan_.primitive);
+                                         ik::Action::kCarry, plan_.primitive,
+                                         CarryDirection());
   phase_ = carry_id_ >= 0 ? CatchPhase::kHolding : CatchPhase::kMissed;
 }
 

@@ -79,6 +79,11 @@ struct CatcherOptions {
   // shoulder, to this share of the reach radius, within draw_in_s (a
   // catcher brings the ball to the body; the held grip stays reachable).
   double draw_in_share = 0.7;
+  // Grips whose palm side the primitive fixes (all but the sphere's catch
+  // grip) approach the object sideways: the hand runs this far off the
+  // path on its back-of-hand side and closes in on the object during the
+  // ramp, so the object enters the open hand palm first [m].
+  double lateral_m = 0.05;
   double draw_in_s = 0.25;
   double give_up_s = 1.5;  // after release: stop watching [s]
   // No GRAB starts earlier after the release (the human reaction time the
@@ -149,7 +154,11 @@ class Catcher {
   void MoveProxy(double t);
   // The proxy's offset toward the shoulder after the ride-down [m].
   ik::Vec3 DrawIn(double t, const ik::Vec3& p_WO) const;
+  // The proxy's offset off the path before the match [m].
+  ik::Vec3 Lateral(double t, double sigma) const;
   ik::InterceptJob Job(double t_now) const;
+  // The direction of the take-over CARRY.
+  int CarryDirection() const;
 
   sim::World* world_;
   ik::Framework* framework_;

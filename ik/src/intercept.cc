@@ -89,8 +89,9 @@ GraspResult CatchGrasp(const InterceptJob& job, const InterceptArm& a,
 
 // The grip with the palm facing the incoming object best among those the
 // wrist can take, at the predicted state (a sphere: over the candidate
-// catch normals, catch_grip.h); false when no primitive can be grasped
-// (plan->wrist_excess_deg: the smallest excess seen).
+// catch normals, catch_grip.h; a cylinder: both thumb directions); false when
+// no primitive can be grasped (plan->wrist_excess_deg: the smallest excess
+// seen).
 bool BestGrip(const InterceptJob& job, const InterceptArm& a,
               const TrajectoryState& s, InterceptPlan* plan) {
   const double speed = glm::length(s.v_WO);
@@ -100,10 +101,15 @@ bool BestGrip(const InterceptJob& job, const InterceptArm& a,
   plan->wrist_excess_deg = 1e9;
   for (size_t i = 0; i < job.primitives->size(); ++i) {
     const Primitive& p = (*job.primitives)[i];
-    const int normals = p.type == PrimitiveType::kSphere ? kCatchNormals : 1;
-    for (int k = 0; k < normals; ++k) {
+    // spheres: the candidate normals; cylinders: the thumb along or
+    // against the axis (SPEC §2 direction); others: their one grip
+    const int count = p.type == PrimitiveType::kSphere     ? kCatchNormals
+                      : p.type == PrimitiveType::kCylinder ? 2
+                                                           : 1;
+    for (int k = 0; k < count; ++k) {
       const Vec3 normal = CatchNormal(incoming, k);
-      const CatchGrip grip = CatchGripOf(p, R_WO, normal);
+      CatchGrip grip = CatchGripOf(p, R_WO, normal);
+      if (p.type == PrimitiveType::kCylinder) grip.direction = k == 0 ? 1 : -1;
       double excess = 0;
       const GraspResult r = CatchGrasp(job, a, s, grip, &excess);
       plan->wrist_excess_deg = std::min(plan->wrist_excess_deg, excess);
@@ -116,6 +122,7 @@ bool BestGrip(const InterceptJob& job, const InterceptArm& a,
         plan->direction = grip.direction;
         plan->back_W = normal;
         plan->p_WC_catch = r.p_WC;
+        plan->hand_back_W = r.hand_back_W;
         found = true;
       }
     }

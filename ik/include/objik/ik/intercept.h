@@ -187,10 +187,11 @@ enum class InterceptStatus {
 // One evaluated (arm, catch time) pair.
 struct InterceptPlan {
   InterceptStatus status = InterceptStatus::kNoFeasiblePoint;
-  int arm = -1;       // index into InterceptJob::arms
-  int primitive = 0;  // primitive index of the grip
-  int direction = 0;  // its catch grip's direction (catch_grip.h)
-  Vec3 back_W{0.0};   // ... and back-of-hand direction (spheres)
+  int arm = -1;           // index into InterceptJob::arms
+  int primitive = 0;      // primitive index of the grip
+  int direction = 0;      // its catch grip's direction (catch_grip.h)
+  Vec3 back_W{0.0};       // ... and back-of-hand direction (spheres)
+  Vec3 hand_back_W{0.0};  // the grip's back-of-hand axis at t_catch
   CatchSchedule schedule;
   double grab_s = 0;         // GRAB duration = t_catch − t_start [s]
   double t_start = 0;        // latest GRAB start that makes it [s]
