@@ -217,8 +217,7 @@ ik::Vec3 Catcher::DrawIn(double t, const ik::Vec3& p_WO) const {
 
 ik::Vec3 Catcher::Lateral(double t, double sigma) const {
   const ik::CatchSchedule& c = plan_.schedule;
-  const ik::Primitive& p = object_->Primitives()[plan_.primitive];
-  if (p.type == ik::PrimitiveType::kSphere || t >= c.match()) {
+  if (t >= c.match()) {
     return ik::Vec3(0.0);
   }
   // the open hand's clearance shrinks to 0 over the ramp (smoothstep); a

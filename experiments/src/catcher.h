@@ -79,8 +79,7 @@ struct CatcherOptions {
   // shoulder, to this share of the reach radius, within draw_in_s (a
   // catcher brings the ball to the body; the held grip stays reachable).
   double draw_in_share = 0.7;
-  // Grips whose palm side the primitive fixes (all but the sphere's catch
-  // grip) approach the object sideways: the hand runs this far off the
+  // The hand approaches the object sideways: it runs this far off the
   // path on its back-of-hand side and closes in on the object during the
   // ramp, so the object enters the open hand palm first [m].
   double lateral_m = 0.05;
