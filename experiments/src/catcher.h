@@ -3,24 +3,38 @@
 // ik::InterceptJob, and drives the arm through the framework by GRABbing a
 // proxy object that it moves along the predicted path.
 //
-// Policy (catch-specific, beyond SPEC §8). The proxy carries the real
-// object's primitives; its pose is the predicted object pose at the virtual
-// time σ(t) of the committed ik::CatchSchedule. The GRAB's duration ends at
-// the catch time, so its arm phase (the first 80 %, SPEC §7) brings the
-// hand to the ready point, and its closing phase, in which the framework
-// recomputes on any change and the arm records have ended (so the hand
-// follows the proxy frame by frame), accelerates the hand along the path
-// until it moves with the object while the fingers close. Every new
-// observation refits the flight and moves the proxy: SPEC §8's rules do the
-// re-targeting. In dynamic mode the proxy runs `lead_s` ahead of the
-// schedule to cancel the joint tracking lag (2ζ/ω of the PD, a known
-// property of the catcher's own body).
+// Policy (catch-specific, beyond SPEC §8). A catch counts only when the
+// palm is within 2 cm of the contact and moves with the object (< 1 m/s
+// relative) when the fingers close, so the hand must run with the object:
+//   * watch: no GRAB before the reaction time (kCatchReaction_s); each
+//     decision plans the catch (ik::InterceptJob: corridor inside reach,
+//     hand acceleration within ik::CatchLimits, a grip the wrist can take
+//     with the palm toward the flight) and starts the GRAB only when it
+//     cannot wait longer (the plan's t_start), so every decision sees more
+//     of the flight;
+//   * the proxy carries the real object's primitives (a sphere's turned by
+//     ik::CatchGripOf so its palm faces the flight); its pose is the
+//     predicted object pose at the virtual time σ(t) of the committed
+//     ik::CatchSchedule. The GRAB's arm phase (the first 80 %, SPEC §7)
+//     brings the hand to the ready point on the path; in its closing phase
+//     the framework recomputes on any change and the arm records have
+//     ended, so the hand follows the proxy frame by frame: it accelerates
+//     along the path (the ramp), meets the object at t_match with the
+//     object's velocity, moves with it while the fingers finish closing
+//     (t_match .. t_catch), then rides down to rest and draws the object
+//     in toward the shoulder;
+//   * before t_match the hand also runs lateral_m off the path on its
+//     back-of-hand side and closes in during the ramp, so the object enters
+//     the open hand palm first rather than running into the fingers;
+//   * every new observation refits the flight and moves the proxy; a plan
+//     whose corridor leaves reach before the arm arrives is aborted.
+// In dynamic mode the joint drive feeds the target's velocity and
+// acceleration forward, so no lead is needed (lead_s = 0).
 //
 // When the fingers have closed (HasGrabbed) the host judges the contact and
 // calls TakeOver() (a CARRY of the real object on the same arm, which calls
 // IKStartCarrying) or LetGo() (nothing attached). While holding, the proxy
-// rides the hand down to rest (the schedule's last ramp), then draws it
-// in toward the shoulder (CatcherOptions::draw_in_share).
+// keeps moving the arm (ride-down, draw-in).
 #ifndef OBJIK_EXP_SRC_CATCHER_H_
 #define OBJIK_EXP_SRC_CATCHER_H_
 

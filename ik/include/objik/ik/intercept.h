@@ -6,18 +6,24 @@
 //   * the whole catch corridor lies inside that arm's reach sphere and in
 //     front of the body: the ready point where the hand waits, the catch
 //     point, and the ride-down after it (see CatchSchedule);
-//   * the GRAB can make it: t_c − now >= MinGrabDuration(ready − palm) and
-//     the hand's acceleration along the corridor stays within a human bound;
-//   * the primitive's grip (GraspJob at the predicted pose at t_c) has the
-//     palm facing the incoming object (the hand's approach side).
+//   * the GRAB can make it: started no earlier than now, its arm phase
+//     brings the palm to the ready point (MinGrabDuration) and its closing
+//     phase holds the ramp and the match (ClosingGrabDuration), the ramp
+//     at the hand acceleration CatchLimits allow (MatchSchedule);
+//   * the primitive's grip (GraspJob at the predicted pose at t_c; for a
+//     sphere the catch grip of catch_grip.h) has the palm facing the
+//     incoming object (the hand's approach side) and the wrist can take it.
 // No feasible candidate = refuse the throw (no attempt).
 //
 // Why a corridor and not a point: a catch counts only when the hand moves
 // with the object (relative speed < 1 m/s, issue 6 §4), so the hand waits
 // on the path ahead of the object, accelerates along it so that it matches
-// the object's velocity at t_c (when the fingers close), then rides the
-// object down to rest. The hand's place on the path is the object's
-// predicted place at a virtual time σ(t) (CatchSchedule).
+// the object's velocity when they meet (t_match), moves with it while the
+// fingers close (t_c), then rides the object down to rest. The hand's
+// place on the path is the object's predicted place at a virtual time σ(t)
+// (CatchSchedule). The same corridor test labels a throw catchable
+// (MatchableJob, used by sim::Thrower), so the catcher refuses what no hand
+// with these limits could catch.
 #ifndef OBJIK_IK_INTERCEPT_H_
 #define OBJIK_IK_INTERCEPT_H_
 

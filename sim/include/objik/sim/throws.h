@@ -122,9 +122,14 @@ struct ThrowOptions {
   double reach_radius_m = 0;    // envelope radius; <= 0: the scene's
   double miss_margin_m = 0.05;  // uncatchable paths stay this far outside
   double label_tail_s = 0.2;    // the label looks this long past arrival
-  // What a catching hand can do: a throw is catchable only if its path
-  // passes through the envelope where a hand can match its velocity
-  // (ik::IsMatchable) with a motion started after reaction_s.
+  // What a catching hand can do. A throw is catchable only if its path
+  // passes through the envelope at a speed the hand can match there
+  // (ik::MatchableJob): some catch time has a velocity-matching corridor
+  // (ready point, ramp to the object's speed at the limits' acceleration,
+  // the match, the ride-down to rest) inside one arm's sphere and in front
+  // of its shoulder, reachable by a GRAB started after reaction_s (with the
+  // palms given: from the palm at rest). Throws that enter the sphere too
+  // fast are neither catchable nor a clear miss: they are not drawn.
   ik::CatchLimits limits;
   double reaction_s = ik::kCatchReaction_s;
   // The catcher's palms before a throw (right, left) [m], when known: the
