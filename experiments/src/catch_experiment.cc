@@ -3,12 +3,13 @@
 // otherwise. catch.csv has one row per throw; catch_paths.csv the actual
 // and the 300-ms-predicted paths of the first throws; the summary the
 // CONTRACT.md catch metrics plus a few diagnostics.
+#include "catch_experiment.h"
+
 #include <algorithm>
 #include <cmath>
 #include <memory>
 #include <stdexcept>
 
-#include "catch_experiment.h"
 #include "catch_trial.h"
 #include "commands.h"
 #include "objik/exp/metrics.h"
@@ -47,18 +48,38 @@ CatcherOptions CatcherFor(const RunConfig& config, sim::World* world) {
 double Flag(bool b) { return b ? 1.0 : 0.0; }
 
 void AddRow(const CatchTrialResult& r, CsvTable* table) {
-  table->AddRow({static_cast<int64_t>(r.thrown.index), r.object,
-                 Flag(r.thrown.catchable), r.thrown.flight_s, r.speed_mps,
-                 1e3 * r.thrown.clearance_m, Flag(r.attempted),
-                 Flag(r.aborted), Flag(r.closed), Flag(r.caught),
-                 Flag(r.held), r.thrown.catchable ? Flag(r.held) : NAN,
-                 r.reaction_ms, r.catch_after_s, r.grab_s,
-                 static_cast<int64_t>(r.arm), static_cast<int64_t>(r.primitive),
-                 r.margin_mm, r.approach_cos, r.palm_err_mm, r.rel_speed_mps,
-                 r.rel_speed_contact_mps, r.deflection_mm, r.proxy_err_mm,
-                 r.axis_err_deg, r.touch_before_ms, r.touched,
+  table->AddRow({static_cast<int64_t>(r.thrown.index),
+                 r.object,
+                 Flag(r.thrown.catchable),
+                 r.thrown.flight_s,
+                 r.speed_mps,
+                 1e3 * r.thrown.clearance_m,
+                 Flag(r.attempted),
+                 Flag(r.aborted),
+                 Flag(r.closed),
+                 Flag(r.caught),
+                 Flag(r.held),
+                 r.thrown.catchable ? Flag(r.held) : NAN,
+                 r.reaction_ms,
+                 r.catch_after_s,
+                 r.grab_s,
+                 static_cast<int64_t>(r.arm),
+                 static_cast<int64_t>(r.primitive),
+                 r.margin_mm,
+                 r.approach_cos,
+                 r.palm_err_mm,
+                 r.rel_speed_mps,
+                 r.rel_speed_contact_mps,
+                 r.deflection_mm,
+                 r.proxy_err_mm,
+                 r.axis_err_deg,
+                 r.touch_before_ms,
+                 r.touched,
                  r.hold_err_mm_max,
-                 r.pred_err_300ms_mm, r.end_phase});
+                 r.caught ? Flag(r.hold_arm_reached) : NAN,
+                 r.pred_err_300ms_mm,
+                 r.pred_bound_300ms_mm,
+                 r.end_phase});
 }
 
 void AddPathRows(const CatchTrialResult& r, CsvTable* table) {
@@ -76,7 +97,7 @@ void AddPathRows(const CatchTrialResult& r, CsvTable* table) {
 void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
   int catchable = 0, success = 0, uncatchable = 0, false_attempts = 0;
   int attempted = 0, caught = 0;
-  std::vector<double> palm, pred, reaction, rel;
+  std::vector<double> palm, pred, bound, reaction, rel;
   for (const CatchTrialResult& r : rs) {
     if (r.thrown.catchable) {
       ++catchable;
@@ -84,6 +105,7 @@ void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
       attempted += r.attempted ? 1 : 0;
       caught += r.caught ? 1 : 0;
       pred.push_back(r.pred_err_300ms_mm);
+      bound.push_back(r.pred_bound_300ms_mm);
     } else {
       ++uncatchable;
       false_attempts += r.attempted ? 1 : 0;
@@ -102,6 +124,9 @@ void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
   sink->SetMetric("intercept_err_mm_p95", Percentile(palm, 95));
   sink->SetMetric("prediction_err_mm_p95_at_300ms", Percentile(pred, 95));
   sink->SetMetric("reaction_ms_p50", Percentile(reaction, 50));
+  // the least-squares bound the prediction error is measured against
+  // (issue 6 §3: within 1.2x), p95 over the same throws
+  sink->SetMetric("prediction_bound_mm_p95_at_300ms", Percentile(bound, 95));
   // diagnostics (of catchable throws unless said)
   sink->SetMetric("attempt_fraction", ratio(attempted, catchable));
   sink->SetMetric("caught_fraction", ratio(caught, catchable));
@@ -110,15 +135,30 @@ void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
 }
 
 void AddPlots(ResultSink* sink) {
-  sink->AddPlot({"heights", "object height: actual vs predicted after 300 ms",
-                 "paths", "t_s", {"actual_z_m", "predicted_z_m"},
+  sink->AddPlot({"heights",
+                 "object height: actual vs predicted after 300 ms",
+                 "paths",
+                 "t_s",
+                 {"actual_z_m", "predicted_z_m"},
                  PlotKind::kPoints});
-  sink->AddPlot({"prediction_error", "prediction error after 300 ms [mm]",
-                 "paths", "t_s", {"pred_err_mm"}, PlotKind::kPoints});
-  sink->AddPlot({"success_vs_flight", "success (catchable throws) vs flight",
-                 "", "flight_s", {"success"}, PlotKind::kPoints});
-  sink->AddPlot({"intercept_error", "palm vs contact at the closing [mm]", "",
-                 "", {"palm_err_mm"}, PlotKind::kCdf});
+  sink->AddPlot({"prediction_error",
+                 "prediction error after 300 ms [mm]",
+                 "paths",
+                 "t_s",
+                 {"pred_err_mm"},
+                 PlotKind::kPoints});
+  sink->AddPlot({"success_vs_flight",
+                 "success (catchable throws) vs flight",
+                 "",
+                 "flight_s",
+                 {"success"},
+                 PlotKind::kPoints});
+  sink->AddPlot({"intercept_error",
+                 "palm vs contact at the closing [mm]",
+                 "",
+                 "",
+                 {"palm_err_mm"},
+                 PlotKind::kCdf});
 }
 
 class CatchExperiment final : public Experiment {
@@ -144,19 +184,42 @@ class CatchExperiment final : public Experiment {
     CatchTrials trials(world.get(), sim::ThrowOptions{},
                        static_cast<uint64_t>(config.seed), options,
                        MethodOf(config.method));
-    CsvTable* table = sink->AddTable(
-        {"throw", "object", "catchable", "flight_s", "speed_mps",
-         "clearance_mm", "attempted", "aborted", "closed", "caught", "held",
-         "success", "reaction_ms", "catch_after_s", "grab_s", "arm",
-         "primitive", "margin_mm", "approach_cos", "palm_err_mm",
-         "rel_speed_mps", "rel_speed_contact_mps", "deflection_mm",
-         "proxy_err_mm", "axis_err_deg", "touch_before_ms", "touched",
-         "hold_err_mm_max",
-         "pred_err_300ms_mm", "end_phase"});
-    CsvTable* paths = sink->AddTable(
-        {"throw", "t_s", "actual_x_m", "actual_z_m", "predicted_x_m",
-         "predicted_z_m", "pred_err_mm"},
-        "paths");
+    CsvTable* table = sink->AddTable({"throw",
+                                      "object",
+                                      "catchable",
+                                      "flight_s",
+                                      "speed_mps",
+                                      "clearance_mm",
+                                      "attempted",
+                                      "aborted",
+                                      "closed",
+                                      "caught",
+                                      "held",
+                                      "success",
+                                      "reaction_ms",
+                                      "catch_after_s",
+                                      "grab_s",
+                                      "arm",
+                                      "primitive",
+                                      "margin_mm",
+                                      "approach_cos",
+                                      "palm_err_mm",
+                                      "rel_speed_mps",
+                                      "rel_speed_contact_mps",
+                                      "deflection_mm",
+                                      "proxy_err_mm",
+                                      "axis_err_deg",
+                                      "touch_before_ms",
+                                      "touched",
+                                      "hold_err_mm_max",
+                                      "hold_arm_reached",
+                                      "pred_err_300ms_mm",
+                                      "pred_bound_300ms_mm",
+                                      "end_phase"});
+    CsvTable* paths =
+        sink->AddTable({"throw", "t_s", "actual_x_m", "actual_z_m",
+                        "predicted_x_m", "predicted_z_m", "pred_err_mm"},
+                       "paths");
     std::vector<CatchTrialResult> results;
     for (int i = 0; i < config.trials; ++i) {
       results.push_back(

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "objik/ik/catch_grip.h"
 #include "objik/sim/errors.h"
 
 namespace objik::exp {
@@ -64,13 +65,12 @@ Catcher::Catcher(sim::World* world, ik::Framework* framework,
   }
   character_ = world_->characters()[0].get();
   ik::IdentifyOptions identify;
-  identify.hand_thickness =
-      world_->scene().Numeric("objik_hand_thickness", 0);
+  identify.hand_thickness = world_->scene().Numeric("objik_hand_thickness", 0);
   skeleton_ = ik::IdentifySkeleton(*character_, identify);
   if (!skeleton_.ok) {
-    throw sim::SceneError("scene '" + world_->scene().path() +
-                          "': catcher skeleton not identified: " +
-                          skeleton_.reason);
+    throw sim::SceneError(
+        "scene '" + world_->scene().path() +
+        "': catcher skeleton not identified: " + skeleton_.reason);
   }
   for (ik::Arm arm : {ik::Arm::kRight, ik::Arm::kLeft}) {
     rigs_[ik::ArmIndex(arm)] =
@@ -108,6 +108,12 @@ void Catcher::BeginThrow(sim::MujocoObject* object, double t_release) {
   aborted_ = false;
 }
 
+ik::Vec3 Catcher::Palm(int arm) const {
+  const ik::ArmOutputRig& rig = rigs_[arm];
+  return ik::PalmPoint(rig, character_->BonePosition(rig.bones.hand),
+                       character_->BoneRotation(rig.bones.hand));
+}
+
 ik::InterceptJob Catcher::Job(double t_now) const {
   ik::InterceptJob job;
   job.fit = &fit_;
@@ -121,9 +127,7 @@ ik::InterceptJob Catcher::Job(double t_now) const {
     a.arm = i == 0 ? ik::Arm::kRight : ik::Arm::kLeft;
     a.reach = envelope_.arms[i];
     a.p_WS = character_->BonePosition(rig.bones.upper_arm);
-    a.p_W_palm =
-        ik::PalmPoint(rig, character_->BonePosition(rig.bones.hand),
-                      character_->BoneRotation(rig.bones.hand));
+    a.p_W_palm = Palm(i);
     a.axes = axes;
     a.upper_len = rig.bones.rig.upper_len;
     a.hand_len = rig.bones.rig.hand_len;
@@ -145,10 +149,12 @@ void Catcher::BeforeIk(double t) {
     fit_ = ik::Fit(window_, fit_options_);
   }
   const bool due = t - last_decision_t_ >= options_.decide_every_s - 1e-9;
-  if (phase_ == CatchPhase::kWatching && fit_.ok() && due) Decide(t);
+  const bool reacted = t >= t_release_ + options_.reaction_s - 1e-9;
+  if (phase_ == CatchPhase::kWatching && fit_.ok() && due && reacted) {
+    Decide(t);
+  }
   if (phase_ == CatchPhase::kReaching && fit_.ok() && due) Recheck(t);
-  if (phase_ == CatchPhase::kWatching &&
-      t - t_release_ > options_.give_up_s) {
+  if (phase_ == CatchPhase::kWatching && t - t_release_ > options_.give_up_s) {
     phase_ = CatchPhase::kRefused;
   }
   if (phase_ == CatchPhase::kReaching || phase_ == CatchPhase::kHolding) {
@@ -167,16 +173,19 @@ void Catcher::Decide(double t) {
   const double sigma =
       fit_.PositionStdDev(plan.schedule.t_catch, options_.sigma_m);
   if (plan.margin_m < options_.confidence_sigmas * sigma) return;
+  // wait (and watch) while the GRAB can still start later
+  if (plan.time_slack_s > options_.decide_every_s) return;
   plan_ = plan;
   commit_t_ = t;
+  plan_.grab_s = plan.schedule.t_catch - t;
   MoveProxy(t);
   // the framework advances a new interaction by dt in this frame's Update:
   // one step more makes the fingers close at the catch time
   const double dt = world_->scene().timestep();
   const ik::Arm arm = job.arms[plan.arm].arm;
-  proxy_id_ = framework_->NewInteraction(character_, proxy_.get(),
-                                         plan.grab_s + dt, arm,
-                                         ik::Action::kGrab, plan.primitive);
+  proxy_id_ = framework_->NewInteraction(
+      character_, proxy_.get(), plan_.grab_s + dt, arm, ik::Action::kGrab,
+      plan.primitive, plan.direction);
   phase_ = proxy_id_ >= 0 ? CatchPhase::kReaching : CatchPhase::kRefused;
 }
 
@@ -192,11 +201,49 @@ void Catcher::Recheck(double t) {
   }
 }
 
+ik::Vec3 Catcher::DrawIn(double t, const ik::Vec3& p_WO) const {
+  const ik::CatchSchedule& c = plan_.schedule;
+  if (t <= c.t_stop || !(options_.draw_in_s > 0)) return ik::Vec3(0.0);
+  const ik::Sphere& reach = envelope_.arms[plan_.arm];
+  const ik::Vec3 out = p_WO - reach.centre_W;
+  const double dist = glm::length(out);
+  const double goal = options_.draw_in_share * reach.radius;
+  if (dist <= goal) return ik::Vec3(0.0);
+  // smoothstep from the ride-down's end to the drawn-in point
+  const double u = std::min(1.0, (t - c.t_stop) / options_.draw_in_s);
+  const double s = u * u * (3 - 2 * u);
+  return -s * (dist - goal) * (out / dist);
+}
+
+ik::Vec3 Catcher::Lateral(double t, double sigma) const {
+  const ik::CatchSchedule& c = plan_.schedule;
+  if (t >= c.match()) {
+    return ik::Vec3(0.0);
+  }
+  // the open hand's clearance shrinks to 0 over the ramp (smoothstep); a
+  // palm turned away from the flight (approach cos < 0) also stays clear of
+  // the path's part the object still has to cover, σ − t
+  const double ramp = c.match() - c.t_arm;
+  const double u = ramp > 0 ? std::clamp((t - c.t_arm) / ramp, 0.0, 1.0) : 1;
+  const double speed = glm::length(plan_.v_WO_catch);
+  const double ahead =
+      std::max(0.0, -plan_.approach_cos) * speed * std::max(0.0, sigma - t);
+  const double d = options_.lateral_m * (1 - u * u * (3 - 2 * u)) + ahead;
+  return d * plan_.hand_back_W;
+}
+
 void Catcher::MoveProxy(double t) {
   const double sigma = plan_.schedule.Sigma(t + options_.lead_s);
   const ik::TrajectoryState s = fit_.Predict(sigma);
-  proxy_->SetPosition(s.p_WO);
+  proxy_->SetPosition(s.p_WO + DrawIn(t, s.p_WO) + Lateral(t, sigma));
   proxy_->SetRotation(glm::normalize(s.q_WO));
+  // the catch grip keeps facing the flight direction at the catch
+  if (plan_.direction != 0) {
+    proxy_->SetPrimitive(plan_.primitive,
+                         ik::CatchGripOf(object_->Primitives()[plan_.primitive],
+                                         proxy_->Rotation(), plan_.back_W)
+                             .primitive);
+  }
 }
 
 void Catcher::AfterIk(double t) {
@@ -206,11 +253,19 @@ void Catcher::AfterIk(double t) {
   }
 }
 
+int Catcher::CarryDirection() const {
+  // a cylinder keeps the caught thumb direction; the sphere's catch normal
+  // is the proxy's own (the carried ball keeps its orientation: 0)
+  const ik::Primitive& p = object_->Primitives()[plan_.primitive];
+  return p.type == ik::PrimitiveType::kCylinder ? plan_.direction : 0;
+}
+
 void Catcher::TakeOver() {
   if (phase_ != CatchPhase::kClosed) return;
   const ik::Arm arm = plan_.arm == 0 ? ik::Arm::kRight : ik::Arm::kLeft;
   carry_id_ = framework_->NewInteraction(character_, object_, 0.0, arm,
-                                         ik::Action::kCarry, plan_.primitive);
+                                         ik::Action::kCarry, plan_.primitive,
+                                         CarryDirection());
   phase_ = carry_id_ >= 0 ? CatchPhase::kHolding : CatchPhase::kMissed;
 }
 

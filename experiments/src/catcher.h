@@ -3,23 +3,38 @@
 // ik::InterceptJob, and drives the arm through the framework by GRABbing a
 // proxy object that it moves along the predicted path.
 //
-// Policy (catch-specific, beyond SPEC §8). The proxy carries the real
-// object's primitives; its pose is the predicted object pose at the virtual
-// time σ(t) of the committed ik::CatchSchedule. The GRAB's duration ends at
-// the catch time, so its arm phase (the first 80 %, SPEC §7) brings the
-// hand to the ready point, and its closing phase, in which the framework
-// recomputes on any change and the arm records have ended (so the hand
-// follows the proxy frame by frame), accelerates the hand along the path
-// until it moves with the object while the fingers close. Every new
-// observation refits the flight and moves the proxy: SPEC §8's rules do the
-// re-targeting. In dynamic mode the proxy runs `lead_s` ahead of the
-// schedule to cancel the joint tracking lag (2ζ/ω of the PD, a known
-// property of the catcher's own body).
+// Policy (catch-specific, beyond SPEC §8). A catch counts only when the
+// palm is within 2 cm of the contact and moves with the object (< 1 m/s
+// relative) when the fingers close, so the hand must run with the object:
+//   * watch: no GRAB before the reaction time (kCatchReaction_s); each
+//     decision plans the catch (ik::InterceptJob: corridor inside reach,
+//     hand acceleration within ik::CatchLimits, a grip the wrist can take
+//     with the palm toward the flight) and starts the GRAB only when it
+//     cannot wait longer (the plan's t_start), so every decision sees more
+//     of the flight;
+//   * the proxy carries the real object's primitives (a sphere's turned by
+//     ik::CatchGripOf so its palm faces the flight); its pose is the
+//     predicted object pose at the virtual time σ(t) of the committed
+//     ik::CatchSchedule. The GRAB's arm phase (the first 80 %, SPEC §7)
+//     brings the hand to the ready point on the path; in its closing phase
+//     the framework recomputes on any change and the arm records have
+//     ended, so the hand follows the proxy frame by frame: it accelerates
+//     along the path (the ramp), meets the object at t_match with the
+//     object's velocity, moves with it while the fingers finish closing
+//     (t_match .. t_catch), then rides down to rest and draws the object
+//     in toward the shoulder;
+//   * before t_match the hand also runs lateral_m off the path on its
+//     back-of-hand side and closes in during the ramp, so the object enters
+//     the open hand palm first rather than running into the fingers;
+//   * every new observation refits the flight and moves the proxy; a plan
+//     whose corridor leaves reach before the arm arrives is aborted.
+// In dynamic mode the joint drive feeds the target's velocity and
+// acceleration forward, so no lead is needed (lead_s = 0).
 //
 // When the fingers have closed (HasGrabbed) the host judges the contact and
 // calls TakeOver() (a CARRY of the real object on the same arm, which calls
 // IKStartCarrying) or LetGo() (nothing attached). While holding, the proxy
-// rides the hand down to rest (the schedule's last ramp).
+// keeps moving the arm (ride-down, draw-in).
 #ifndef OBJIK_EXP_SRC_CATCHER_H_
 #define OBJIK_EXP_SRC_CATCHER_H_
 
@@ -50,6 +65,8 @@ class ProxyObject final : public ik::Object {
   const std::vector<ik::Primitive>& Primitives() const override {
     return primitives_;
   }
+  // Replaces primitive i (the catch grip, catch_grip.h).
+  void SetPrimitive(int i, const ik::Primitive& p) { primitives_[i] = p; }
 
  private:
   std::string name_;
@@ -66,13 +83,25 @@ struct CatcherOptions {
   // clear the corridor by confidence_sigmas × the predicted σ at t_catch.
   double sigma_m = 0;
   double confidence_sigmas = 2.5;
-  int min_observations = 3;  // before the first decision
-  double min_span_s = 0;     // observations must span this [s]
+  int min_observations = 3;      // before the first decision
+  double min_span_s = 0;         // observations must span this [s]
   double decide_every_s = 0.01;  // decisions (and re-checks) at most this often
   // A committed plan whose corridor is now this far outside is aborted [m].
   double abort_margin_m = 0.03;
-  double lead_s = 0;         // proxy ahead of the schedule [s]
-  double give_up_s = 1.5;    // after release: stop watching [s]
+  double lead_s = 0;  // proxy ahead of the schedule [s]
+  // After the ride-down the hand draws the caught object in toward its
+  // shoulder, to this share of the reach radius, within draw_in_s (a
+  // catcher brings the ball to the body; the held grip stays reachable).
+  double draw_in_share = 0.7;
+  // The hand approaches the object sideways: it runs this far off the
+  // path on its back-of-hand side and closes in on the object during the
+  // ramp, so the object enters the open hand palm first [m].
+  double lateral_m = 0.05;
+  double draw_in_s = 0.25;
+  double give_up_s = 1.5;  // after release: stop watching [s]
+  // No GRAB starts earlier after the release (the human reaction time the
+  // catchable label assumes, sim::ThrowOptions::reaction_s) [s].
+  double reaction_s = ik::kCatchReaction_s;
 };
 
 // The wrist range of one arm from the scene's joints <prefix>wrist_flex
@@ -116,6 +145,9 @@ class Catcher {
   // Ends every interaction of this throw (the object is handed back).
   void EndThrow();
 
+  // The palm point of arm 0 (right) or 1 (left) now [m].
+  ik::Vec3 Palm(int arm) const;
+
   CatchPhase phase() const { return phase_; }
   bool attempted() const { return proxy_id_ >= 0; }
   bool aborted() const { return aborted_; }
@@ -133,7 +165,13 @@ class Catcher {
   void Decide(double t);
   void Recheck(double t);
   void MoveProxy(double t);
+  // The proxy's offset toward the shoulder after the ride-down [m].
+  ik::Vec3 DrawIn(double t, const ik::Vec3& p_WO) const;
+  // The proxy's offset off the path before the match [m].
+  ik::Vec3 Lateral(double t, double sigma) const;
   ik::InterceptJob Job(double t_now) const;
+  // The direction of the take-over CARRY.
+  int CarryDirection() const;
 
   sim::World* world_;
   ik::Framework* framework_;
