@@ -86,6 +86,32 @@ Candidate SolveFor(const WristHinges& w, const Quat& M, double first,
   return out;
 }
 
+// The two closed-form splits of the hand rotation R_FH (in F) over the
+// wrist's hinges, as Candidates, and M, R_FH seen from the hinges' zero;
+// false when the wrist cannot be split (no hinges, or c along b).
+bool ClosedFormSplits(const WristHinges& w, const Quat& R_FH,
+                      double near_twist_rad, Quat* M, Candidate* one,
+                      Candidate* two) {
+  if (!w.ok) return false;
+  *M = glm::normalize(glm::conjugate(w.R_FZ) * R_FH);
+  const Vec3& a = w.twist_Z;
+  const Vec3& b = w.first_Z;
+  const Vec3& c = w.second_1;
+  // a · M c = a · Rot(a, τ) Rot(b, θ1) c = a · Rot(b, θ1) c
+  //         = P cos θ1 + Q sin θ1 + (a·b)(b·c)
+  const double ab_bc = glm::dot(a, b) * glm::dot(b, c);
+  const double P = glm::dot(a, c) - ab_bc;
+  const double Q = glm::dot(a, glm::cross(b, c));
+  const double amp = std::hypot(P, Q);
+  if (amp < 1e-12) return false;  // c along b: θ1 cannot move a·Mc
+  const double phi = std::atan2(Q, P);
+  const double ratio = (glm::dot(a, *M * c) - ab_bc) / amp;
+  const double delta = std::acos(std::clamp(ratio, -1.0, 1.0));
+  *one = SolveFor(w, *M, phi + delta, near_twist_rad);
+  *two = SolveFor(w, *M, phi - delta, near_twist_rad);
+  return true;
+}
+
 // Residual [rad] one radian of twist away from the arm IK's twist is worth
 // when choosing between local optima of the constrained fit.
 constexpr double kTwistWeight = 0.1;
@@ -227,23 +253,9 @@ WristHinges MeasureWristHinges(const Character& c, const ArmOutputRig& rig) {
 WristSplit SplitWrist(const ArmOutputRig& rig, const Quat& R_FH,
                       double near_twist_rad) {
   const WristHinges& w = rig.wrist;
-  if (!w.ok) return {};
-  const Quat M = glm::normalize(glm::conjugate(w.R_FZ) * R_FH);
-  const Vec3& a = w.twist_Z;
-  const Vec3& b = w.first_Z;
-  const Vec3& c = w.second_1;
-  // a · M c = a · Rot(a, τ) Rot(b, θ1) c = a · Rot(b, θ1) c
-  //         = P cos θ1 + Q sin θ1 + (a·b)(b·c)
-  const double ab_bc = glm::dot(a, b) * glm::dot(b, c);
-  const double P = glm::dot(a, c) - ab_bc;
-  const double Q = glm::dot(a, glm::cross(b, c));
-  const double amp = std::hypot(P, Q);
-  if (amp < 1e-12) return {};  // c along b: θ1 cannot move a·Mc
-  const double phi = std::atan2(Q, P);
-  const double ratio = (glm::dot(a, M * c) - ab_bc) / amp;
-  const double delta = std::acos(std::clamp(ratio, -1.0, 1.0));
-  const Candidate one = SolveFor(w, M, phi + delta, near_twist_rad);
-  const Candidate two = SolveFor(w, M, phi - delta, near_twist_rad);
+  Quat M;
+  Candidate one, two;
+  if (!ClosedFormSplits(w, R_FH, near_twist_rad, &M, &one, &two)) return {};
   // prefer an exact split within the limits, then the twist nearest `near`
   auto fits = [](const Candidate& k) {
     return k.residual_rad < kExactRad && k.excess_rad == 0;
@@ -287,23 +299,12 @@ WristSplit SplitWrist(const ArmOutputRig& rig, const Quat& R_FH,
 
 double WristLimitExcessRad(const ArmOutputRig& rig, const Quat& R_FH,
                            double near_twist_rad) {
-  const WristHinges& w = rig.wrist;
-  if (!w.ok) return std::nan("");
   // the two closed-form splits of SplitWrist, without the constrained fit
-  const Quat M = glm::normalize(glm::conjugate(w.R_FZ) * R_FH);
-  const Vec3& a = w.twist_Z;
-  const Vec3& b = w.first_Z;
-  const Vec3& c = w.second_1;
-  const double ab_bc = glm::dot(a, b) * glm::dot(b, c);
-  const double P = glm::dot(a, c) - ab_bc;
-  const double Q = glm::dot(a, glm::cross(b, c));
-  const double amp = std::hypot(P, Q);
-  if (amp < 1e-12) return std::nan("");
-  const double phi = std::atan2(Q, P);
-  const double ratio = (glm::dot(a, M * c) - ab_bc) / amp;
-  const double delta = std::acos(std::clamp(ratio, -1.0, 1.0));
-  const Candidate one = SolveFor(w, M, phi + delta, near_twist_rad);
-  const Candidate two = SolveFor(w, M, phi - delta, near_twist_rad);
+  Quat M;
+  Candidate one, two;
+  if (!ClosedFormSplits(rig.wrist, R_FH, near_twist_rad, &M, &one, &two)) {
+    return std::nan("");
+  }
   return std::min(one.excess_rad + one.residual_rad,
                   two.excess_rad + two.residual_rad);
 }
