@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "objik/ik/rotation.h"
+#include "objik/ik/two_hinge_fit.h"
 
 namespace objik::sim {
 namespace {
@@ -41,9 +42,26 @@ using Normal = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0,
                              kMaxFitHinges, kMaxFitHinges>;
 using Step = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxFitHinges, 1>;
 
-// Projected Gauss-Newton on the body-frame rotation error.
-HingeFitResult Refine(const std::vector<Hinge>& hinges, const ik::Quat& target,
-                      std::vector<double> angles) {
+// Two hinges in closed form (the global optimum within the limits).
+HingeFitResult FitTwo(const std::vector<Hinge>& hinges, const ik::Quat& target,
+                      const std::vector<double>& start) {
+  ik::TwoHinges two;
+  double near[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    two.axis[k] = hinges[k].axis;
+    two.lower[k] = hinges[k].lower;
+    two.upper[k] = hinges[k].upper;
+    if (k < static_cast<int>(start.size())) near[k] = start[k];
+  }
+  const ik::TwoHingeAngles fit = ik::FitTwoHinges(two, target, near);
+  return {{fit.angle[0], fit.angle[1]}, fit.error_rad};
+}
+
+}  // namespace
+
+HingeFitResult RefineHinges(const std::vector<Hinge>& hinges,
+                            const ik::Quat& target,
+                            std::vector<double> angles) {
   const int n = static_cast<int>(hinges.size());
   for (int k = 0; k < n; ++k) angles[k] = Clamp(angles[k], hinges[k]);
   ik::Quat turns[kMaxFitHinges];  // each hinge's rotation at `angles`
@@ -81,8 +99,6 @@ HingeFitResult Refine(const std::vector<Hinge>& hinges, const ik::Quat& target,
   return result;
 }
 
-}  // namespace
-
 ik::Quat HingeRotation(const std::vector<Hinge>& hinges,
                        const std::vector<double>& angles) {
   ik::Quat rotation(1, 0, 0, 0);
@@ -100,12 +116,13 @@ HingeFitResult FitHinges(const std::vector<Hinge>& hinges,
   }
   if (hinges.empty()) return {{}, RotationAngle(ik::Quat(1, 0, 0, 0), target)};
   if (hinges.size() == 1) return FitOne(hinges[0], target);
+  if (hinges.size() == 2) return FitTwo(hinges, target, start);
   std::vector<double> begin = start;
   begin.resize(hinges.size(), 0.0);
-  HingeFitResult best = Refine(hinges, target, begin);
+  HingeFitResult best = RefineHinges(hinges, target, begin);
   if (best.error_rad > 1e-9) {
     HingeFitResult from_zero =
-        Refine(hinges, target, std::vector<double>(hinges.size(), 0.0));
+        RefineHinges(hinges, target, std::vector<double>(hinges.size(), 0.0));
     if (from_zero.error_rad < best.error_rad) best = std::move(from_zero);
   }
   return best;

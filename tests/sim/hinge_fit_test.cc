@@ -73,5 +73,42 @@ TEST(FitHinges, NoHingesReportsTheWholeRotationAsError) {
   EXPECT_NEAR(fit.error_rad, 0.5, 1e-12);
 }
 
+// Two hinges (closed form) against the iterative fit from the start and from
+// zero, on random rotations inside and beyond the limits.
+TEST(FitHinges, TwoHingesAreNoWorseThanTheIterativeFit) {
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0, 1);
+  std::uniform_real_distribution<double> lim(0.3, 2.0);
+  int exact = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<Hinge> hinges(2);
+    for (Hinge& h : hinges) {
+      h.axis = glm::normalize(ik::Vec3(n(rng), n(rng), n(rng)));
+      h.lower = -lim(rng);
+      h.upper = lim(rng);
+    }
+    // even trials: reachable within the limits; odd: any rotation
+    const ik::Quat target =
+        trial % 2 == 0
+            ? HingeRotation(hinges, {0.9 * hinges[0].lower * n(rng) / 3,
+                                     0.9 * hinges[1].upper * n(rng) / 3})
+            : glm::normalize(ik::Quat(n(rng), n(rng), n(rng), n(rng)));
+    const std::vector<double> start = {0.2, -0.1};
+    const HingeFitResult fit = FitHinges(hinges, target, start);
+    const HingeFitResult warm = RefineHinges(hinges, target, start);
+    const HingeFitResult zero = RefineHinges(hinges, target, {0, 0});
+    EXPECT_LE(fit.error_rad, std::min(warm.error_rad, zero.error_rad) + 1e-9)
+        << "trial " << trial;
+    // where the iterative fit reaches the same optimum, the same angles
+    if (std::abs(fit.error_rad - warm.error_rad) < 1e-12 &&
+        fit.error_rad < 1e-9) {
+      ++exact;
+      EXPECT_NEAR(fit.angles[0], warm.angles[0], 1e-9);
+      EXPECT_NEAR(fit.angles[1], warm.angles[1], 1e-9);
+    }
+  }
+  EXPECT_GT(exact, 50);
+}
+
 }  // namespace
 }  // namespace objik::sim

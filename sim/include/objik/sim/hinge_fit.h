@@ -28,16 +28,24 @@ struct HingeFitResult {
 };
 
 // Finds the angles whose rotation is closest (geodesic angle) to `target`,
-// clamped to each hinge's limits, by projected damped Gauss-Newton starting
-// from `start` (the current angles, for continuity), and also from zero when
-// that does not reach the target. One hinge is solved in closed form (the
-// twist of `target` about the axis, clamped). Exact (error < 1e-9) whenever
+// clamped to each hinge's limits. One hinge is solved in closed form (the
+// twist of `target` about the axis, clamped), two in closed form too (the
+// global optimum within the limits, ik::FitTwoHinges; of equal optima the
+// one nearest `start`), three by RefineHinges starting from `start` (the
+// current angles, for continuity), and also from zero when that does not
+// reach the target. Exact (error < 1e-9) whenever
 // the target is reachable by three independent axes within the limits.
 // Throws std::invalid_argument for more than kMaxFitHinges hinges. Allocates
 // only the result.
 HingeFitResult FitHinges(const std::vector<Hinge>& hinges,
                          const ik::Quat& target,
                          const std::vector<double>& start);
+
+// Projected damped Gauss-Newton on the body-frame rotation error from
+// `start` (one angle per hinge, clamped to the limits first): a local
+// optimum within the limits.
+HingeFitResult RefineHinges(const std::vector<Hinge>& hinges,
+                            const ik::Quat& target, std::vector<double> start);
 
 // Rotation of a hinge chain at the given angles.
 ik::Quat HingeRotation(const std::vector<Hinge>& hinges,
