@@ -4,7 +4,6 @@
 // 2 DOF).
 #include "arm_output_wrist.h"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
@@ -12,6 +11,7 @@
 #include <limits>
 
 #include "objik/ik/rotation.h"
+#include "objik/ik/two_hinge_fit.h"
 
 namespace objik::ik {
 namespace {
@@ -116,76 +116,54 @@ bool ClosedFormSplits(const WristHinges& w, const Quat& R_FH,
 // when choosing between local optima of the constrained fit.
 constexpr double kTwistWeight = 0.1;
 
-// Iterations of the constrained fit and its convergence [rad].
-constexpr int kFitIterations = 50;
-constexpr double kFitTolerance = 1e-12;
-
-// The angles within the limits whose rotation is closest to M (geodesic),
-// by projected Gauss-Newton from `start` with an active set: an angle at a
-// limit that the step pushes outward stays there.
-Candidate FitWithinLimits(const WristHinges& w, const Quat& M,
-                          const WristSplit& start) {
+// The best split within the limits when none is exact. Not exact, so the
+// optimum within the limits has an angle at a limit (inside them the
+// Jacobian has full rank away from gimbal lock, so a stationary point is
+// exact); with that angle held the other two form a two-hinge chain, fitted
+// in closed form (FitTwoHinges). One candidate per angle and limit (infinite
+// residual when the limit is infinite), `near` their continuity reference.
+void FitOnLimitFaces(const WristHinges& w, const Quat& M,
+                     const WristSplit& near, Candidate out[6]) {
   const Vec3 axes[3] = {w.twist_Z, w.first_Z, w.second_1};
   const double lower[3] = {w.twist_lower_rad, w.first_lower_rad,
                            w.second_lower_rad};
   const double upper[3] = {w.twist_upper_rad, w.first_upper_rad,
                            w.second_upper_rad};
-  double x[3] = {start.twist_rad, start.first_rad, start.second_rad};
-  for (int k = 0; k < 3; ++k) x[k] = std::clamp(x[k], lower[k], upper[k]);
-  for (int iter = 0; iter < kFitIterations; ++iter) {
-    Quat turns[3];
-    Quat R(1, 0, 0, 0);
-    for (int k = 0; k < 3; ++k) {
-      turns[k] = glm::angleAxis(x[k], axes[k]);
-      R = R * turns[k];
+  const double start[3] = {near.twist_rad, near.first_rad, near.second_rad};
+  for (int held = 0; held < 3; ++held) {
+    for (int side = 0; side < 2; ++side) {
+      Candidate& c = out[2 * held + side];
+      const double value = side == 0 ? lower[held] : upper[held];
+      if (!std::isfinite(value)) continue;
+      const Quat turn = glm::angleAxis(value, axes[held]);
+      // the two free angles, in chain order, and the target they must meet
+      const int i = held == 0 ? 1 : 0;
+      const int j = held == 2 ? 1 : 2;
+      TwoHinges two;
+      two.axis[0] = axes[i];
+      two.axis[1] = held == 1 ? glm::normalize(turn * axes[2]) : axes[j];
+      two.lower[0] = lower[i];
+      two.upper[0] = upper[i];
+      two.lower[1] = lower[j];
+      two.upper[1] = upper[j];
+      const Quat target =
+          held == 0 ? glm::conjugate(turn) * M : M * glm::conjugate(turn);
+      const double from[2] = {start[i], start[j]};
+      const TwoHingeAngles fit = FitTwoHinges(two, target, from);
+      double x[3];
+      x[held] = value;
+      x[i] = fit.angle[0];
+      x[j] = fit.angle[1];
+      c.split.twist_rad = x[0];
+      c.split.first_rad = x[1];
+      c.split.second_rad = x[2];
+      const Quat R = glm::angleAxis(x[0], axes[0]) *
+                     glm::angleAxis(x[1], axes[1]) *
+                     glm::angleAxis(x[2], axes[2]);
+      c.residual_rad = RotationAngle(R, M);
+      c.excess_rad = 0;
     }
-    const Vec3 e = RotationVector(glm::conjugate(R) * M);
-    if (glm::dot(e, e) < kFitTolerance * kFitTolerance) break;
-    // column k: axis k in the final frame
-    Eigen::Matrix3d J;
-    Quat after(1, 0, 0, 0);
-    for (int k = 2; k >= 0; --k) {
-      const Vec3 col = glm::conjugate(after) * axes[k];
-      J.col(k) << col.x, col.y, col.z;
-      after = turns[k] * after;
-    }
-    const Eigen::Vector3d err(e.x, e.y, e.z);
-    bool held[3] = {false, false, false};
-    Eigen::Vector3d step = Eigen::Vector3d::Zero();
-    for (int pass = 0; pass < 3; ++pass) {
-      Eigen::Matrix3d Jf = J;
-      for (int k = 0; k < 3; ++k) {
-        if (held[k]) Jf.col(k).setZero();
-      }
-      Eigen::Matrix3d normal = Jf.transpose() * Jf;
-      normal.diagonal().array() += 1e-9;
-      step = normal.ldlt().solve(Jf.transpose() * err);
-      bool changed = false;
-      for (int k = 0; k < 3; ++k) {
-        const bool out = (x[k] <= lower[k] && step[k] < 0) ||
-                         (x[k] >= upper[k] && step[k] > 0);
-        if (!held[k] && out) held[k] = changed = true;
-      }
-      if (!changed) break;
-    }
-    double moved = 0;
-    for (int k = 0; k < 3; ++k) {
-      const double next =
-          held[k] ? x[k] : std::clamp(x[k] + step[k], lower[k], upper[k]);
-      moved += std::abs(next - x[k]);
-      x[k] = next;
-    }
-    if (moved < kFitTolerance) break;
   }
-  Candidate out;
-  out.split.twist_rad = x[0];
-  out.split.first_rad = x[1];
-  out.split.second_rad = x[2];
-  const Quat R = glm::angleAxis(x[0], axes[0]) * glm::angleAxis(x[1], axes[1]) *
-                 glm::angleAxis(x[2], axes[2]);
-  out.residual_rad = RotationAngle(R, M);
-  out.excess_rad = 0;
-  return out;
 }
 
 }  // namespace
@@ -281,9 +259,8 @@ WristSplit SplitWrist(const ArmOutputRig& rig, const Quat& R_FH,
   // twist moves smoothly, so the choice does not jump between optima)
   WristSplit from_near = one.split;
   from_near.twist_rad = near_twist_rad;
-  const Candidate fits_found[3] = {FitWithinLimits(w, M, one.split),
-                                   FitWithinLimits(w, M, two.split),
-                                   FitWithinLimits(w, M, from_near)};
+  Candidate fits_found[6];
+  FitOnLimitFaces(w, M, from_near, fits_found);
   auto cost = [&](const Candidate& k) {
     return k.residual_rad +
            kTwistWeight * std::abs(k.split.twist_rad - near_twist_rad);

@@ -15,6 +15,9 @@ namespace {
 // error, not the quaternion dot, is compared (1 - dot ~ error² / 8 cannot
 // tell errors below ~1e-7 rad apart).
 constexpr double kTie = 1e-13;
+// Singular values whose squares differ by less than this count as equal:
+// the optimum is then not unique and ties are looked for.
+constexpr double kDistinct = 1e-9;
 
 // The 2×2 form K with q(θ0, θ1) · target = (c0, s0) K (c1, s1)ᵀ.
 Eigen::Matrix2d Form(const TwoHinges& h, const Quat& target) {
@@ -84,17 +87,20 @@ TwoHingeAngles FitTwoHinges(const TwoHinges& h, const Quat& target,
                             const double near[2]) {
   const Eigen::Matrix2d K = Form(h, target);
   Best best;
-  // the unconstrained optimum: K's top singular pair
-  const Eigen::JacobiSVD<Eigen::Matrix2d> svd(
-      K, Eigen::ComputeFullU | Eigen::ComputeFullV);
-  const Eigen::Vector2d u = svd.matrixU().col(0);
-  const Eigen::Vector2d v = svd.matrixV().col(0);
+  // the unconstrained optimum: K's top singular pair (v: the top
+  // eigenvector of KᵀK, in closed form; u = K v)
+  const Eigen::Matrix2d KtK = K.transpose() * K;
+  const double half_diff = 0.5 * (KtK(0, 0) - KtK(1, 1));
+  const double gap = 2 * std::hypot(half_diff, KtK(0, 1));  // σ1² - σ2²
+  const double beta = 0.5 * std::atan2(KtK(0, 1), half_diff);
+  const Eigen::Vector2d u = K * Eigen::Vector2d(std::cos(beta), std::sin(beta));
   double t0, t1;
   if (Representative(2 * std::atan2(u[1], u[0]), h.lower[0], h.upper[0],
                      near[0], &t0) &&
-      Representative(2 * std::atan2(v[1], v[0]), h.lower[1], h.upper[1],
-                     near[1], &t1)) {
+      Representative(2 * beta, h.lower[1], h.upper[1], near[1], &t1)) {
     Consider(h, target, t0, t1, near, &best);
+    // within the limits and the only optimum (up to whole turns)
+    if (gap > kDistinct) return {{t0, t1}, best.error_rad};
   }
   // else on an edge of the limits (no other interior maximum), the other
   // angle at its best; and from `near` (ties, e.g. equal singular values)
@@ -115,11 +121,7 @@ TwoHingeAngles FitTwoHinges(const TwoHinges& h, const Quat& target,
       }
     }
   }
-  TwoHingeAngles out;
-  out.angle[0] = best.angle[0];
-  out.angle[1] = best.angle[1];
-  out.error_rad = best.error_rad;
-  return out;
+  return {{best.angle[0], best.angle[1]}, best.error_rad};
 }
 
 }  // namespace objik::ik
