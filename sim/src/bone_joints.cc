@@ -81,14 +81,24 @@ void BoneJoints::Solve(const mjModel* m, int body, const ik::Vec3& p_PB,
     FromQuat(R_J, qpos + adr);
     return;
   }
-  std::vector<double> start(hinges.size());
-  for (size_t k = 0; k < hinges.size(); ++k) {
+  const size_t n = hinges.size();
+  if (solved_ && R_J == solved_R_J_) {
+    bool same = true;
+    for (size_t k = 0; k < n; ++k)
+      same &= qpos[hinge_qpos[k]] == solved_qpos_[k];
+    if (same) return;  // the fit from here is what is there
+  }
+  std::vector<double> start(n);
+  for (size_t k = 0; k < n; ++k) {
     start[k] = qpos[hinge_qpos[k]] - hinge_ref[k];
   }
   HingeFitResult fit = FitHinges(hinges, R_J, start);
-  for (size_t k = 0; k < hinges.size(); ++k) {
+  for (size_t k = 0; k < n; ++k) {
     qpos[hinge_qpos[k]] = fit.angles[k] + hinge_ref[k];
+    solved_qpos_[k] = qpos[hinge_qpos[k]];
   }
+  solved_R_J_ = R_J;
+  solved_ = true;
 }
 
 void BoneJoints::Copy(const mjModel* m, const double* from, double* to) const {
