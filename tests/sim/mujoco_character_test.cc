@@ -142,6 +142,35 @@ TEST_F(MujocoTest, HingeGroupRoundTripIsExactWithinRange) {
   }
 }
 
+// Solve skips the refit only when nothing it depends on changed: the same
+// values as a fresh BoneJoints computes, in every case.
+TEST_F(MujocoTest, HingeSolveSkipsOnlyAnUnchangedFit) {
+  Scene& scene = Load(kChain);
+  MujocoCharacter character(&scene, "root");
+  const mjModel* m = scene.model();
+  const int body = character.BodyOf(2);
+  const BoneJoints joints = BoneJoints::ForBody(m, body, scene.path());
+  // beyond the range, so the fit is not exact and depends on the start
+  const ik::Quat far = HingeBoneRotation(m, body, joints.hinges, {2.9, 2, -3});
+  const ik::Quat near = HingeBoneRotation(m, body, joints.hinges, {0.3, 0, 0});
+  std::vector<double> qpos(m->qpos0, m->qpos0 + m->nq);
+  auto fresh = [&](const ik::Quat& target, std::vector<double> from) {
+    BoneJoints::ForBody(m, body, scene.path())
+        .Solve(m, body, {}, target, from.data());
+    return from;
+  };
+  for (const ik::Quat* target : {&far, &far, &near, &near, &far}) {
+    const std::vector<double> expected = fresh(*target, qpos);
+    joints.Solve(m, body, {}, *target, qpos.data());
+    EXPECT_EQ(qpos, expected);
+  }
+  // the joints moved by someone else: refitted from there
+  qpos[m->jnt_qposadr[joints.first_joint]] += 0.5;
+  const std::vector<double> expected = fresh(far, qpos);
+  joints.Solve(m, body, {}, far, qpos.data());
+  EXPECT_EQ(qpos, expected);
+}
+
 TEST_F(MujocoTest, SingleHingeTakesTheDocumentedBestFit) {
   Scene& scene = Load(kChain);
   MujocoCharacter character(&scene, "root");
