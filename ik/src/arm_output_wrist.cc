@@ -50,6 +50,7 @@ struct Candidate {
   WristSplit split;
   double residual_rad = kInf;  // angle between its rotation and M
   double excess_rad = kInf;    // summed distance outside the limits
+  bool optimum = true;         // a local optimum within the limits
 };
 
 Candidate SolveFor(const WristHinges& w, const Quat& M, double first,
@@ -116,6 +117,29 @@ bool ClosedFormSplits(const WristHinges& w, const Quat& R_FH,
 // when choosing between local optima of the constrained fit.
 constexpr double kTwistWeight = 0.1;
 
+// Inward gradients of the residual this small [rad/rad] count as none.
+constexpr double kFlatGradient = 1e-9;
+
+// Whether every angle x at a limit of R = Π Rot(axes[k], x[k]) would only
+// move the rotation closer to M outward (a local optimum within the limits,
+// as a projected descent ends at, once the free angles are at their best).
+bool HeldOnlyOutward(const Vec3 axes[3], const double lower[3],
+                     const double upper[3], const double x[3], const Quat& R,
+                     const Quat& M) {
+  const Vec3 e = RotationVector(glm::conjugate(R) * M);
+  Quat after(1, 0, 0, 0);  // the turns after hinge k
+  for (int k = 2; k >= 0; --k) {
+    // d(residual)/dx_k descends along the axis in the final frame
+    const double pull = glm::dot(glm::conjugate(after) * axes[k], e);
+    if ((x[k] <= lower[k] && pull > kFlatGradient) ||
+        (x[k] >= upper[k] && pull < -kFlatGradient)) {
+      return false;
+    }
+    after = glm::angleAxis(x[k], axes[k]) * after;
+  }
+  return true;
+}
+
 // The best split within the limits when none is exact. Not exact, so the
 // optimum within the limits has an angle at a limit (inside them the
 // Jacobian has full rank away from gimbal lock, so a stationary point is
@@ -162,6 +186,7 @@ void FitOnLimitFaces(const WristHinges& w, const Quat& M,
                      glm::angleAxis(x[2], axes[2]);
       c.residual_rad = RotationAngle(R, M);
       c.excess_rad = 0;
+      c.optimum = HeldOnlyOutward(axes, lower, upper, x, R, M);
     }
   }
 }
@@ -265,9 +290,15 @@ WristSplit SplitWrist(const ArmOutputRig& rig, const Quat& R_FH,
     return k.residual_rad +
            kTwistWeight * std::abs(k.split.twist_rad - near_twist_rad);
   };
-  const Candidate* pick = &fits_found[0];
+  // of the local optima (the global one is among them) the cheapest
+  const Candidate* pick = nullptr;
   for (const Candidate& k : fits_found) {
-    if (cost(k) < cost(*pick)) pick = &k;
+    if (k.optimum && (pick == nullptr || cost(k) < cost(*pick))) pick = &k;
+  }
+  for (const Candidate& k : fits_found) {  // none by rounding: the best
+    if (pick == nullptr || (!pick->optimum && cost(k) < cost(*pick))) {
+      pick = &k;
+    }
   }
   WristSplit split = pick->split;
   split.exact = false;

@@ -2,9 +2,11 @@
 // twist, then the hand's two hinges, as the MJCF humanoid has them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
+#include <random>
 
 #include "fake_character.h"
 #include "objik/ik/arm_output.h"
@@ -75,6 +77,61 @@ TEST(ArmOutputWrist, BeyondTheLimitsTheBestFitWithinThem) {
   const double clamped =
       RotationAngle(w.Pose(30 * kDeg, 80 * kDeg, -20 * kDeg), R_FH);
   EXPECT_LT(fit, clamped - 1e-3);
+}
+
+// Beyond the limits, on random rotations: within the limits, the hand's two
+// angles at their best for the twist found (no nearby pair within the
+// limits closer), and along a smooth path the split moves smoothly (no jump
+// back and forth between optima).
+TEST(ArmOutputWrist, BeyondTheLimitsAnOptimumThatMovesSmoothly) {
+  WristRig w;
+  const ArmOutputRig out = BuildArmOutputRig(w.rig, w.sk, Arm::kRight);
+  const WristHinges& h = out.wrist;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> deg(-180, 180);
+  int beyond = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Quat R_FH = w.Pose(deg(rng) * kDeg, deg(rng) * kDeg, deg(rng) * kDeg);
+    const WristSplit s = SplitWrist(out, R_FH, 0.3 * deg(rng) * kDeg);
+    if (s.exact) continue;
+    ++beyond;
+    EXPECT_GE(s.twist_rad, h.twist_lower_rad - 1e-12);
+    EXPECT_LE(s.twist_rad, h.twist_upper_rad + 1e-12);
+    EXPECT_GE(s.first_rad, h.first_lower_rad - 1e-12);
+    EXPECT_LE(s.first_rad, h.first_upper_rad + 1e-12);
+    EXPECT_GE(s.second_rad, h.second_lower_rad - 1e-12);
+    EXPECT_LE(s.second_rad, h.second_upper_rad + 1e-12);
+    const double fit =
+        RotationAngle(w.Pose(s.twist_rad, s.first_rad, s.second_rad), R_FH);
+    for (const double d1 : {-1e-4, 0.0, 1e-4}) {
+      for (const double d2 : {-1e-4, 0.0, 1e-4}) {
+        const double f =
+            std::clamp(s.first_rad + d1, h.first_lower_rad, h.first_upper_rad);
+        const double g = std::clamp(s.second_rad + d2, h.second_lower_rad,
+                                    h.second_upper_rad);
+        EXPECT_GE(RotationAngle(w.Pose(s.twist_rad, f, g), R_FH), fit - 1e-12)
+            << "trial " << trial;
+      }
+    }
+  }
+  EXPECT_GT(beyond, 100);
+  // one switch where the two optima's costs cross (twist weighed against
+  // residual), no back and forth
+  WristSplit previous;
+  int jumps = 0;
+  for (int i = 0; i <= 100; ++i) {
+    const double f = (90 + 0.4 * i) * kDeg;
+    const WristSplit s =
+        SplitWrist(out, w.Pose(30 * kDeg, f, -30 * kDeg), 30 * kDeg);
+    ASSERT_FALSE(s.exact);
+    if (i > 0 && (std::abs(s.twist_rad - previous.twist_rad) > 2 * kDeg ||
+                  std::abs(s.first_rad - previous.first_rad) > 2 * kDeg ||
+                  std::abs(s.second_rad - previous.second_rad) > 2 * kDeg)) {
+      ++jumps;
+    }
+    previous = s;
+  }
+  EXPECT_LE(jumps, 1);
 }
 
 // The cheap limit score (no fit) and the miss of the fit: both 0 for every
