@@ -12,8 +12,13 @@ namespace objik::sim {
 // Bounds of the reference feed-forward taken from successive targets: a
 // target that jumps (a new pose, a branch switch of the IK) would ask for
 // jump/h velocity and jump/h² acceleration; beyond these the PD alone
-// closes the gap. A fast human arm moves its joints at up to ~20 rad/s.
-inline constexpr double kMaxFeedForwardSpeed_radps = 25;
+// closes the gap. A fast human arm moves its joints at up to ~20 rad/s, but
+// a hand matching a thrown object's speed (`objik run catch`, up to ~6 m/s)
+// asks the shoulder and forearm twist for up to ~35 rad/s: a bound below
+// that cut the feed-forward of a real motion, and the drive slowed the hand
+// by ~1 m/s in the last steps before the fingers closed (issue 6). A jump
+// of more than 0.1 rad in one 2 ms step is still cut.
+inline constexpr double kMaxFeedForwardSpeed_radps = 50;
 inline constexpr double kMaxFeedForwardAccel_radps2 = 1500;
 
 // The dofs of a body range [first_body, last_body] and their actuators.
