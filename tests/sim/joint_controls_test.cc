@@ -1,6 +1,7 @@
 // The computed-torque drive (joint_controls.h): a moving target is followed
 // without the PD's velocity lag 2ζ/ω, thanks to the feed-forward of the
-// target's velocity and acceleration; a gap in time drops the history.
+// target's velocity and acceleration, also at a catching arm's speed; a gap
+// in time drops the history.
 #include "objik/sim/joint_controls.h"
 
 #include <gtest/gtest.h>
@@ -31,20 +32,22 @@ constexpr char kHinge[] = R"(
 
 constexpr double kOmega = 2 * M_PI * 6;  // the humanoid's 6 Hz drive
 constexpr double kSpeed_radps = 2;       // the target's speed
+// A shoulder matching a thrown ball's speed (`objik run catch`) [rad/s].
+constexpr double kCatchSpeed_radps = 35;
 
-// Tracks a target ramping at kSpeed_radps for `seconds`; returns the final
-// lag of the joint behind the target [s].
+// Tracks a target ramping at `speed` for `seconds`; returns the final lag
+// of the joint behind the target [s].
 double RampLag(const mjModel* m, mjData* d, JointControls* controls,
-               double seconds) {
+               double seconds, double speed = kSpeed_radps) {
   std::vector<double> target(m->nq), scratch(m->nv), acc(m->nv);
   while (d->time < seconds) {
-    target[0] = kSpeed_radps * (d->time + m->opt.timestep);
+    target[0] = speed * (d->time + m->opt.timestep);
     mj_step1(m, d);
     controls->TrackTarget(m, d, target.data(), kOmega * kOmega, 2 * kOmega,
                           scratch.data(), acc.data());
     mj_step2(m, d);
   }
-  return (kSpeed_radps * d->time - d->qpos[0]) / kSpeed_radps;
+  return (speed * d->time - d->qpos[0]) / speed;
 }
 
 TEST_F(MujocoTest, FollowsAMovingTargetWithoutThePdLag) {
@@ -54,6 +57,18 @@ TEST_F(MujocoTest, FollowsAMovingTargetWithoutThePdLag) {
   // a PD alone lags 2ζ/ω = 53 ms; with the feed-forward under 2 steps
   EXPECT_LT(std::abs(lag), 2 * scene.timestep()) << lag;
   EXPECT_NEAR(scene.data()->qvel[0], kSpeed_radps, 1e-3);
+}
+
+TEST_F(MujocoTest, FollowsAFastCatchingMotionAtItsSpeed) {
+  // the feed-forward's speed bound must not cut a real fast motion: with
+  // the bound below it, the drive held the joint back (issue 6)
+  Scene& scene = Load(kHinge);
+  JointControls controls(scene.model(), 1, 1);
+  const double lag =
+      RampLag(scene.model(), scene.data(), &controls, 0.5, kCatchSpeed_radps);
+  EXPECT_LT(std::abs(lag), 2 * scene.timestep()) << lag;
+  EXPECT_NEAR(scene.data()->qvel[0], kCatchSpeed_radps,
+              1e-3 * kCatchSpeed_radps);
 }
 
 TEST_F(MujocoTest, ForgetsTheTargetHistoryAfterAReset) {
