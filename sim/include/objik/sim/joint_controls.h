@@ -17,9 +17,14 @@ namespace objik::sim {
 // asks the shoulder and forearm twist for up to ~35 rad/s: a bound below
 // that cut the feed-forward of a real motion, and the drive slowed the hand
 // by ~1 m/s in the last steps before the fingers closed (issue 6). A jump
-// of more than 0.1 rad in one 2 ms step is still cut.
+// of more than 0.1 rad in one 2 ms step is still cut. Likewise the catch's
+// hand ramps up to the object's speed and re-targets as observations
+// arrive: with 1500 rad/s² the acceleration feed-forward was cut there too
+// (`objik run catch` with 5 mm noise at 50 Hz: success 0.214 -> 0.25 at
+// 4000); the acceleration of a one-step jump beyond 4000·h² = 0.016 rad
+// is still cut.
 inline constexpr double kMaxFeedForwardSpeed_radps = 50;
-inline constexpr double kMaxFeedForwardAccel_radps2 = 1500;
+inline constexpr double kMaxFeedForwardAccel_radps2 = 4000;
 
 // The dofs of a body range [first_body, last_body] and their actuators.
 class JointControls {
