@@ -12,9 +12,19 @@ namespace objik::sim {
 // Bounds of the reference feed-forward taken from successive targets: a
 // target that jumps (a new pose, a branch switch of the IK) would ask for
 // jump/h velocity and jump/h² acceleration; beyond these the PD alone
-// closes the gap. A fast human arm moves its joints at up to ~20 rad/s.
-inline constexpr double kMaxFeedForwardSpeed_radps = 25;
-inline constexpr double kMaxFeedForwardAccel_radps2 = 1500;
+// closes the gap. A fast human arm moves its joints at up to ~20 rad/s, but
+// a hand matching a thrown object's speed (`objik run catch`, up to ~6 m/s)
+// asks the shoulder and forearm twist for up to ~35 rad/s: a bound below
+// that cut the feed-forward of a real motion, and the drive slowed the hand
+// by ~1 m/s in the last steps before the fingers closed (issue 6). A jump
+// of more than 0.1 rad in one 2 ms step is still cut. Likewise the catch's
+// hand ramps up to the object's speed and re-targets as observations
+// arrive: with 1500 rad/s² the acceleration feed-forward was cut there too
+// (`objik run catch` with 5 mm noise at 50 Hz: success 0.214 -> 0.25 at
+// 4000); the acceleration of a one-step jump beyond 4000·h² = 0.016 rad
+// is still cut.
+inline constexpr double kMaxFeedForwardSpeed_radps = 50;
+inline constexpr double kMaxFeedForwardAccel_radps2 = 4000;
 
 // The dofs of a body range [first_body, last_body] and their actuators.
 class JointControls {
