@@ -100,6 +100,21 @@ TrialSetup DrawSetup(const TrialWorld& tw, const PrimitiveRef& ref, ik::Arm arm,
   return setup;
 }
 
+// Median wall-clock time of job.Run() over kSolveRepeats runs [ns]; the
+// last result in `result` (which also keeps the runs from being optimised
+// away).
+template <typename Job, typename Result>
+double MedianRunNs(const Job& job, Result* result) {
+  std::vector<double> ns;
+  for (int i = 0; i < kSolveRepeats; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    *result = job.Run();
+    const auto t1 = std::chrono::steady_clock::now();
+    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+  }
+  return Percentile(ns, 50);
+}
+
 // Median wall-clock time of the arm solve for the trial's final target.
 double TimeSolve(TrialWorld* tw, int id, ik::Arm arm, ik::IkMethod method) {
   const ik::InteractionInfo info = tw->framework().Info(id);
@@ -118,17 +133,9 @@ double TimeSolve(TrialWorld* tw, int id, ik::Arm arm, ik::IkMethod method) {
     job.start.R_WU = tw->character().BoneRotation(bones.upper_arm);
     job.start.R_WF = tw->character().BoneRotation(bones.forearm);
     job.start.R_WH = tw->character().BoneRotation(bones.hand);
-    std::vector<double> ns;
-    double sink = 0;
-    for (int i = 0; i < kSolveRepeats; ++i) {
-      const auto t0 = std::chrono::steady_clock::now();
-      const ik::ArmIkResult result = job.Run();
-      const auto t1 = std::chrono::steady_clock::now();
-      sink += result.swivel_deg;
-      ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
-    }
-    if (!std::isfinite(sink)) return std::nan("");
-    return Percentile(ns, 50);
+    ik::ArmIkResult result;
+    const double ns = MedianRunNs(job, &result);
+    return std::isfinite(result.swivel_deg) ? ns : std::nan("");
   }
   return std::nan("");
 }
@@ -154,17 +161,9 @@ double TimeChoice(TrialWorld* tw, const TrialSetup& setup) {
   job.arm.p_WS = job.grasp.p_WS;
   job.arm.rig = a;
   if (rig.use_wrist_hinges) job.output = &rig;
-  std::vector<double> ns;
-  int sink = 0;
-  for (int i = 0; i < kSolveRepeats; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const ik::GripChoiceResult result = job.Run();
-    const auto t1 = std::chrono::steady_clock::now();
-    sink += result.tried;
-    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
-  }
-  if (sink <= 0) return std::nan("");  // refused
-  return Percentile(ns, 50);
+  ik::GripChoiceResult result;
+  const double ns = MedianRunNs(job, &result);
+  return result.tried > 0 ? ns : std::nan("");  // refused
 }
 
 // Runs one trial: GRAB until HasGrabbed or the timeout, then measures.
