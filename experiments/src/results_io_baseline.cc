@@ -29,7 +29,8 @@ BaselineRule DefaultBaselineRule(const std::string& metric) {
              EndsWith(metric, "_pass") || metric == "pass_fraction" ||
              metric == "grabbed_fraction" ||
              metric == "grab_success_fraction" || metric == "success_rate" ||
-             metric == "unreachable_fingers_open_fraction") {
+             metric == "unreachable_fingers_open_fraction" ||
+             metric == "in_range_reachable") {
     rule.better = Better::kHigher;
   }
   return rule;

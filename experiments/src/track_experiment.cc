@@ -1,11 +1,12 @@
 // `objik run track` (issue 5 §3, CONTRACT.md "track"): a pinned object is
 // driven kinematically (its pose set before every step) on a line at
 // 0.1 / 0.5 / 1.0 / 1.5 m/s (back and forth, constant speed with smooth
-// half-cosine reversals), on a circle (a turning wheel, the object turning
-// with it) and on a pendulum; the hand GRABs it while it moves, then HOLDs
-// it for kHold_s. The tracking error is |palm − contact| during the HOLD,
-// one sample per step; the lag is LagSeconds of the object's and the
-// palm's velocities along the motion's main direction. Trials cycle
+// half-cosine reversals; the object turns about the up axis as it passes
+// the shoulder, so it is presented to the hand alike), on a circle (a turning
+// wheel, the object turning with it) and on a pendulum; the hand GRABs it while
+// it moves, then HOLDs it for kHold_s. The tracking error is |palm − contact|
+// during the HOLD, one sample per step; the lag is LagSeconds of the object's
+// and the palm's velocities along the motion's main direction. Trials cycle
 // through the kinds (right arm, then left arm), each with a seeded centre
 // and line direction.
 #include <algorithm>
@@ -17,33 +18,35 @@
 namespace objik::exp {
 namespace {
 
-constexpr double kDuration_s = 0.6;  // GRAB duration (SPEC §2 default)
-constexpr double kTimeout_s = 2.0;   // wait for HasGrabbed
-constexpr double kHold_s = 1.5;      // HOLD while it keeps moving
-constexpr double kLineHalf_m = 0.2;  // half the line's length
-constexpr double kReversal_s = 0.25; // half-cosine reversal at each end
+constexpr double kDuration_s = 0.6;   // GRAB duration (SPEC §2 default)
+constexpr double kTimeout_s = 2.0;    // wait for HasGrabbed
+constexpr double kHold_s = 1.5;       // HOLD while it keeps moving
+constexpr double kLineHalf_m = 0.2;   // half the line's length
+constexpr double kReversal_s = 0.25;  // half-cosine reversal at each end
 constexpr double kWheelRadius_m = 0.12;
 constexpr double kWheelSpeed_mps = 0.5;
 constexpr double kPendulumLength_m = 0.45;
 constexpr double kPendulumAmplitudeDeg = 25;
 constexpr double kGravity = 9.81;
-constexpr double kMaxLag_s = 0.3;    // lag search window
+constexpr double kMaxLag_s = 0.3;  // lag search window
 constexpr int kSeriesEvery = 5;
 // The lag is measured only when the object's velocity spans this much of
 // its speed during the HOLD.
-constexpr double kMinVelocitySpan = 0.5;      // every 5th step into the series CSV
+constexpr double kMinVelocitySpan = 0.5;  // every 5th step into the series CSV
 
 enum class Kind { kLine, kCircle, kPendulum };
 
 // One configuration of the motion.
 struct Motion {
   Kind kind = Kind::kLine;
-  double speed_mps = 0;       // line speed; circle rim speed
-  ik::Vec3 centre{0.0};       // line / circle centre; pendulum bottom
-  ik::Vec3 dir{1, 0, 0};      // line direction; circle / swing in-plane axis
-  ik::Vec3 normal{0, 0, 1};   // circle / pendulum rotation axis
+  double speed_mps = 0;      // line speed; circle rim speed
+  ik::Vec3 centre{0.0};      // line / circle centre; pendulum bottom
+  ik::Vec3 dir{1, 0, 0};     // line direction; circle / swing in-plane axis
+  ik::Vec3 normal{0, 0, 1};  // circle / pendulum rotation axis
   ik::Vec3 up{0, 0, 1};
-  ik::Quat R0{1, 0, 0, 0};    // object rotation at phase 0
+  ik::Quat R0{1, 0, 0, 0};  // object rotation at phase 0
+  ik::Vec3 shoulder{0.0};   // line: the object turns about `up` as it
+                            // passes this point (presented alike)
   std::string Name() const;
 };
 
@@ -81,6 +84,15 @@ void LineProfile(double t, double v, double* x, double* xdot) {
   }
 }
 
+// The azimuth of p about m.up as seen from m.shoulder [rad] (+ = left
+// of the forward direction turned toward the right, as about up).
+double AzimuthAbout(const Motion& m, const ik::Vec3& p) {
+  const ik::Vec3 d = p - m.shoulder;
+  const ik::Vec3 e1 = glm::normalize(m.dir - glm::dot(m.dir, m.up) * m.up);
+  const ik::Vec3 e2 = glm::cross(m.up, e1);
+  return std::atan2(glm::dot(d, e2), glm::dot(d, e1));
+}
+
 // The primitive's pose and velocity at time t.
 void MotionAt(const Motion& m, double t, ik::Vec3* p, ik::Quat* R,
               ik::Vec3* v) {
@@ -90,7 +102,9 @@ void MotionAt(const Motion& m, double t, ik::Vec3* p, ik::Quat* R,
       LineProfile(t, m.speed_mps, &x, &xdot);
       *p = m.centre + x * m.dir;
       *v = xdot * m.dir;
-      *R = m.R0;
+      *R = glm::angleAxis(AzimuthAbout(m, *p) - AzimuthAbout(m, m.centre),
+                          m.up) *
+           m.R0;
       return;
     }
     case Kind::kCircle: {
@@ -127,7 +141,8 @@ Motion DrawMotion(const TrialWorld& tw, const PrimitiveRef& ref, int k,
   m.kind = slot < 4 ? Kind::kLine : slot == 4 ? Kind::kCircle : Kind::kPendulum;
   m.speed_mps = slot < 4 ? kLineSpeeds[slot] : kWheelSpeed_mps;
   m.up = axes.up;
-  m.centre = tw.rest_shoulder(arm) + random->Uniform(0.36, 0.42) * axes.forward +
+  m.centre = tw.rest_shoulder(arm) +
+             random->Uniform(0.36, 0.42) * axes.forward +
              random->Uniform(0.05, 0.12) * outward +
              random->Uniform(-0.25, -0.15) * axes.up;
   if (m.kind == Kind::kLine) {
@@ -140,6 +155,7 @@ Motion DrawMotion(const TrialWorld& tw, const PrimitiveRef& ref, int k,
   }
   TrialRandom fixed(7);
   m.R0 = PresentObject(tw, ref, arm, m.centre, 0, 0, &fixed);
+  m.shoulder = tw.rest_shoulder(arm);
   return m;
 }
 
@@ -150,9 +166,8 @@ struct TrackOutcome {
   double lag_s = std::nan("");
 };
 
-TrackOutcome RunTrack(TrialWorld* tw, const PrimitiveRef& ref,
-                      const Motion& m, ik::Arm arm, int k, CsvTable* series,
-                      ResultSink* sink) {
+TrackOutcome RunTrack(TrialWorld* tw, const PrimitiveRef& ref, const Motion& m,
+                      ik::Arm arm, int k, CsvTable* series, ResultSink* sink) {
   TrackOutcome out;
   tw->ResetTrial(ref.object);
   const double dt = tw->world().scene().timestep();
@@ -168,8 +183,8 @@ TrackOutcome RunTrack(TrialWorld* tw, const PrimitiveRef& ref,
   tw->PlacePrimitive(ref.object, ref.index, p, R);
   drive();
   double grabbed_at = 0;
-  const int id = GrabAndWait(tw, ref, arm, kDuration_s, kTimeout_s, sink,
-                             drive, &grabbed_at);
+  const int id = GrabAndWait(tw, ref, arm, kDuration_s, kTimeout_s, sink, drive,
+                             &grabbed_at);
   out.grabbed = std::isfinite(grabbed_at);
   if (!out.grabbed) return out;
   std::vector<double> v_object, v_palm;
@@ -218,9 +233,9 @@ class TrackExperiment final : public Experiment {
     TrialWorld tw(config);
     tw.ClearScenery();
     const PrimitiveRef ref = TrackPrimitive(tw.world());
-    CsvTable* table = sink->AddTable(
-        {"trial", "motion", "speed_mps", "arm", "grabbed", "err_mm_rms",
-         "err_mm_max", "lag_ms"});
+    CsvTable* table =
+        sink->AddTable({"trial", "motion", "speed_mps", "arm", "grabbed",
+                        "err_mm_rms", "err_mm_max", "lag_ms"});
     CsvTable* series = sink->AddTable({"trial", "t", "err_mm"}, "series");
     TrialRandom random(static_cast<std::uint64_t>(config.seed));
     std::vector<bool> grabbed;
@@ -235,10 +250,9 @@ class TrackExperiment final : public Experiment {
         at_1mps.insert(at_1mps.end(), o.err_mm.begin(), o.err_mm.end());
       }
       if (std::isfinite(o.lag_s)) lags.push_back(o.lag_s);
-      table->AddRow({k, m.Name(), m.speed_mps,
-                     arm == ik::Arm::kLeft ? "left" : "right",
-                     o.grabbed ? 1 : 0, Rms(o.err_mm), Max(o.err_mm),
-                     1e3 * o.lag_s});
+      table->AddRow(
+          {k, m.Name(), m.speed_mps, arm == ik::Arm::kLeft ? "left" : "right",
+           o.grabbed ? 1 : 0, Rms(o.err_mm), Max(o.err_mm), 1e3 * o.lag_s});
       sink->ReportProgress(k + 1, config.trials);
     }
     sink->SetConfig("object", ref.object->Name());
@@ -249,8 +263,12 @@ class TrackExperiment final : public Experiment {
     sink->SetMetric("track_err_mm_rms_at_1mps", Rms(at_1mps));
     sink->SetMetric("lag_ms", 1e3 * Percentile(lags, 50));
     SetPerMotionMetrics(*table, sink);
-    sink->AddPlot({"err", "tracking error over time", "series", "t",
-                   {"err_mm"}, PlotKind::kPoints});
+    sink->AddPlot({"err",
+                   "tracking error over time",
+                   "series",
+                   "t",
+                   {"err_mm"},
+                   PlotKind::kPoints});
   }
 
  private:

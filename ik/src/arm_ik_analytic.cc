@@ -458,9 +458,13 @@ SolveAnalytic(const ArmIkJob& job) {
   FlexAndAcross(job, rig, elbow, circle, &result.elbow_flex_deg,
                 &across_swivel_deg);
   const LinearInSwivel hand_axes = NeutralInSwivel(wrist, wrist.hb);
-  const double swivel_deg = ChooseSwivel(wrist, across_swivel_deg);
+  // the job's swivel when it gives one (NaN compares unequal)
+  const double rule_deg = ChooseSwivel(wrist, across_swivel_deg);
+  const double swivel_deg =
+      job.swivel_deg == job.swivel_deg ? job.swivel_deg : rule_deg;
   FillResult(job, rig, elbow, circle, hand_W, wrist, hand_axes, swivel_deg,
              &result);
+  result.rule_swivel_deg = rule_deg;
   return result;
 }
 

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "objik/ik/arm_ik.h"
+#include "swivel.h"
 #include "validate_util.h"
 
 namespace objik::ik::internal {
@@ -65,6 +66,8 @@ inline bool ValidArmIkJobExceptRig(const ArmIkJob& job) {
   ok &= NotFinite(job.p_WS) + NotFinite(job.p_WT) == 0;
   // |p_ST| ≥ kMinTargetDistance, squared (false for NaN)
   ok &= glm::dot(p_ST, p_ST) >= kMinTargetDistance * kMinTargetDistance;
+  // NaN (the SPEC rule) or within the swivel range (false for ±inf)
+  ok &= !(job.swivel_deg < kMinSwivelDeg) & !(job.swivel_deg > kMaxSwivelDeg);
   if (job.method != IkMethod::kAnalytic) {
     ok &= (job.tolerance_m > 0) & (job.max_iterations >= 1) &
           (NotFinite(job.start.R_WU) + NotFinite(job.start.R_WF) +

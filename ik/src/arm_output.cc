@@ -89,6 +89,7 @@ ArmOutputRig BuildArmOutputRig(const Character& c, const Skeleton& skeleton,
   rig.hand_slot = static_cast<int>(rig.slots.size());
   rig.slots.push_back(MakeSlot(c, b.hand, kGroupHand, BoneFlag::kHand));
   rig.wrist = internal::MeasureWristHinges(c, rig);
+  rig.shoulder = internal::MeasureShoulderHinges(c, rig);
   rig.hand = BuildHandRig(c, b);
   for (auto& row : rig.finger_slot) row.fill(-1);
   for (int f = 0; f < rig.hand.fingers.finger_count; ++f) {

@@ -251,6 +251,27 @@ WristHinges MeasureWristHinges(const Character& c, const ArmOutputRig& rig) {
   return w;
 }
 
+WristHinges MeasureShoulderHinges(const Character& c, const ArmOutputRig& rig) {
+  WristHinges w;
+  HingeChain chain;
+  if (!c.BoneHinges(rig.bones.upper_arm, &chain) || chain.count != 3) {
+    return w;
+  }
+  w.R_FZ = glm::normalize(chain.R_P_zero);
+  w.twist_Z = glm::normalize(chain.axis[0]);
+  w.first_Z = glm::normalize(chain.axis[1]);
+  w.second_1 = glm::normalize(chain.axis[2]);
+  w.twist_lower_rad = chain.lower_rad[0];
+  w.twist_upper_rad = chain.upper_rad[0];
+  w.first_lower_rad = chain.lower_rad[1];
+  w.first_upper_rad = chain.upper_rad[1];
+  w.second_lower_rad = chain.lower_rad[2];
+  w.second_upper_rad = chain.upper_rad[2];
+  w.ok = 1 - std::abs(glm::dot(w.twist_Z, w.first_Z)) > kSameAxis &&
+         1 - std::abs(glm::dot(w.first_Z, w.second_1)) > kSameAxis;
+  return w;
+}
+
 }  // namespace internal
 
 WristSplit SplitWrist(const ArmOutputRig& rig, const Quat& R_FH,
@@ -305,16 +326,40 @@ WristSplit SplitWrist(const ArmOutputRig& rig, const Quat& R_FH,
   return split;
 }
 
-double WristLimitExcessRad(const ArmOutputRig& rig, const Quat& R_FH,
-                           double near_twist_rad) {
-  // the two closed-form splits of SplitWrist, without the constrained fit
+bool ClosedFormHingeSplits(const WristHinges& w, const Quat& R,
+                           double near_twist_rad, HingeSplitCandidate out[2]) {
   Quat M;
   Candidate one, two;
-  if (!ClosedFormSplits(rig.wrist, R_FH, near_twist_rad, &M, &one, &two)) {
+  if (!ClosedFormSplits(w, R, near_twist_rad, &M, &one, &two)) return false;
+  const Candidate* both[2] = {&one, &two};
+  for (int i = 0; i < 2; ++i) {
+    out[i].split = both[i]->split;
+    out[i].excess_rad = both[i]->excess_rad;
+    out[i].residual_rad = both[i]->residual_rad;
+    out[i].split.exact =
+        out[i].residual_rad < kExactRad && out[i].excess_rad == 0;
+  }
+  return true;
+}
+
+double HingeLimitExcessRad(const WristHinges& w, const Quat& R,
+                           double near_twist_rad) {
+  Quat M;
+  Candidate one, two;
+  if (!ClosedFormSplits(w, R, near_twist_rad, &M, &one, &two)) {
     return std::nan("");
   }
   return std::min(one.excess_rad + one.residual_rad,
                   two.excess_rad + two.residual_rad);
+}
+
+double WristLimitExcessRad(const ArmOutputRig& rig, const Quat& R_FH,
+                           double near_twist_rad) {
+  return HingeLimitExcessRad(rig.wrist, R_FH, near_twist_rad);
+}
+
+double ShoulderLimitExcessRad(const ArmOutputRig& rig, const Quat& R_PU) {
+  return HingeLimitExcessRad(rig.shoulder, R_PU, 0);
 }
 
 double OutputTwistDeg(const ArmOutputRig& rig, const ArmPose& pose,

@@ -15,6 +15,12 @@ namespace objik::ik::internal {
 WristHinges MeasureWristHinges(const Character& character,
                                const ArmOutputRig& rig);
 
+// The upper arm's three hinges (ArmOutputRig::shoulder) as the character
+// describes them: ok = false unless it turns about exactly three, no two
+// consecutive ones along one line.
+WristHinges MeasureShoulderHinges(const Character& character,
+                                  const ArmOutputRig& rig);
+
 }  // namespace objik::ik::internal
 
 #endif  // OBJIK_IK_SRC_ARM_OUTPUT_WRIST_H_

@@ -30,14 +30,14 @@ std::array<int, 3> ByLength(const BoxAxes& box) {
   return order;
 }
 
-// Of the two faces ⟂ axis i, the centre nearer the shoulder; *normal = the
-// outward face normal (box centre → face centre).
+// Of the two faces ⟂ axis i, the centre nearer the shoulder (`far`: the
+// other one); *normal = the outward face normal (box centre → face centre).
 Vec3 NearFace(const GraspJob& job, const GraspFrame& frame, const BoxAxes& box,
-              int i, Vec3* normal) {
+              int i, Vec3* normal, bool far = false) {
   const Vec3 plus = frame.p_WP + box.half[i] * box.axis[i];
   const Vec3 minus = frame.p_WP - box.half[i] * box.axis[i];
   const bool use_plus =
-      glm::length(plus - job.p_WS) <= glm::length(minus - job.p_WS);
+      (glm::length(plus - job.p_WS) <= glm::length(minus - job.p_WS)) != far;
   *normal = use_plus ? box.axis[i] : -box.axis[i];
   return use_plus ? plus : minus;
 }
@@ -47,16 +47,19 @@ Vec3 NearFace(const GraspJob& job, const GraspFrame& frame, const BoxAxes& box,
 // shortest one; then flexion and ulnar abduction.
 // The alternatives (GraspJob::variant, kBoxOneHandVariants): bit 0 = along
 // the middle edge instead of the longest (the palm then on the face ⟂ the
-// longest), bit 1 = the long axis flipped (the grip from the other side).
+// longest), bit 1 = the long axis flipped (the grip from the other side),
+// bit 2 = the face farther from the shoulder (beyond SPEC §4 rule 3: only
+// when no grip of the near face fits).
 void OneHand(const GraspJob& job, const GraspFrame& frame, const BoxAxes& box,
              const std::array<int, 3>& order, GraspResult* out) {
   const bool along_middle = (job.variant & 1) != 0;
   const bool flipped = (job.variant & 2) != 0;
+  const bool far_face = (job.variant & 4) != 0;
   const int longest = along_middle ? order[1] : order[0];
   const int middle = along_middle ? order[0] : order[1];
   const int shortest = order[2];
   Vec3 back;
-  out->p_WC = NearFace(job, frame, box, middle, &back);
+  out->p_WC = NearFace(job, frame, box, middle, &back, far_face);
 
   // initial axes: back = box centre → contact, long = the longest edge
   // pointing away from the body; the thumb follows (up for the usual

@@ -12,28 +12,8 @@ namespace objik::ik {
 namespace {
 
 constexpr double kDegToRad = M_PI / 180.0;
-// A split this close to the limits is exact [rad] (as SplitWrist's).
-constexpr double kExactRad = 1e-7;
 // Two choices' scores compare within this [deg] (rounding, not a choice).
 constexpr double kScoreTieDeg = 1e-6;
-
-// Degrees by which `deg` lies outside [lo, hi].
-double Beyond(double deg, double lo, double hi) {
-  return deg < lo ? lo - deg : (deg > hi ? deg - hi : 0);
-}
-
-// How far the grip of a solve lies beyond what the wrist takes [deg].
-double Score(const GripChoiceJob& job, const ArmIkResult& ik) {
-  if (job.output == nullptr || !job.output->wrist.ok) {
-    return WristRangeExcessDeg(ik, job.ranges);
-  }
-  const Quat R_FH = glm::conjugate(ik.pose.R_WF) * ik.pose.R_WH;
-  const double excess_rad =
-      WristLimitExcessRad(*job.output, R_FH, ik.wrist_twist_deg * kDegToRad);
-  if (std::isnan(excess_rad)) return WristRangeExcessDeg(ik, job.ranges);
-  // a split within the limits to rounding counts as exact
-  return excess_rad < kExactRad ? 0 : excess_rad / kDegToRad;
-}
 
 // One scored alternative.
 struct Candidate {
@@ -50,14 +30,18 @@ bool Solve(const GripChoiceJob& job, int variant, Candidate* out) {
   grasp.variant = variant;
   out->grasp = grasp.Run();
   if (out->grasp.status != IkStatus::kOk) return false;
-  ArmIkJob arm = job.arm;
-  arm.method = IkMethod::kAnalytic;
-  arm.p_WT = out->grasp.p_WT;
-  arm.hand_long_W = out->grasp.hand_long_W;
-  arm.hand_back_W = out->grasp.hand_back_W;
-  out->ik = arm.Run();
+  ArmSwivelJob arm;
+  arm.arm = job.arm;
+  arm.arm.p_WT = out->grasp.p_WT;
+  arm.arm.hand_long_W = out->grasp.hand_long_W;
+  arm.arm.hand_back_W = out->grasp.hand_back_W;
+  arm.output = job.output;
+  arm.ranges = job.ranges;
+  arm.R_W_parent = job.R_W_parent;
+  const ArmSwivelResult solved = arm.Run();
+  out->ik = solved.ik;
   if (out->ik.status != IkStatus::kOk) return false;
-  out->excess_deg = Score(job, out->ik);
+  out->excess_deg = solved.excess_deg;
   out->comfort_deg =
       std::hypot(out->ik.wrist_ext_deg - internal::kFunctionalExtDeg,
                  out->ik.wrist_ulnar_deg - internal::kFunctionalUlnarDeg);
@@ -78,17 +62,6 @@ bool Better(const Candidate& a, const Candidate& b) {
 }
 
 }  // namespace
-
-double WristRangeExcessDeg(const WristAngles& a, const WristRanges& r) {
-  return Beyond(a.ext_deg, r.ext_min_deg, r.ext_max_deg) +
-         Beyond(a.ulnar_deg, r.ulnar_min_deg, r.ulnar_max_deg) +
-         Beyond(a.twist_deg, r.twist_min_deg, r.twist_max_deg);
-}
-
-double WristRangeExcessDeg(const ArmIkResult& ik, const WristRanges& r) {
-  return WristRangeExcessDeg(
-      WristAngles{ik.wrist_ext_deg, ik.wrist_ulnar_deg, ik.wrist_twist_deg}, r);
-}
 
 double WristMissDeg(const ArmOutputRig& rig, const Quat& R_FH,
                     double near_twist_deg) {

@@ -192,6 +192,7 @@ bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s) {
     choice.grasp = job;
     choice.arm = ArmJob(Context(), in, st, *s);
     if (s->rig->use_wrist_hinges) choice.output = s->rig;
+    choice.R_W_parent = st.R_W_parent;
     const GripChoiceResult chosen = choice.Run();
     if (chosen.status != IkStatus::kOk) return false;
     s->grip_variant = chosen.variant;
@@ -207,12 +208,21 @@ bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s) {
 
 ArmIkResult SolveArm(const Context& ctx, const Interaction& in,
                      const Sensed& st, const ArmSolver& s, const Vec3& p_WT,
-                     const Vec3& long_W, const Vec3& back_W) {
+                     const Vec3& long_W, const Vec3& back_W, double hint_deg,
+                     double max_step_deg) {
   ArmIkJob job = ArmJob(ctx, in, st, s);
   job.p_WT = p_WT;
   job.hand_long_W = long_W;
   job.hand_back_W = back_W;
-  return job.Run();
+  if (ctx.method != IkMethod::kAnalytic) return job.Run();
+  // the analytic swivel moved to where the wrist's joints take the hand
+  ArmSwivelJob swivel;
+  swivel.arm = job;
+  if (s.rig->use_wrist_hinges) swivel.output = s.rig;
+  swivel.hint_deg = hint_deg;
+  swivel.max_step_deg = max_step_deg;
+  swivel.R_W_parent = st.R_W_parent;
+  return swivel.Run().ik;
 }
 
 void PlanFingers(ArmSolver* s) {
@@ -295,7 +305,10 @@ ReachKeys GrabKeys(const Context& ctx, const Interaction& in, const Sensed& st,
 
 bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
               ArmSolver* s, bool start) {
-  if (start) s->grip_variant = -1;  // a new GRAB chooses its grip anew
+  if (start) {
+    s->grip_variant = -1;  // a new GRAB chooses its grip anew
+    s->swivel_hint_deg = std::nan("");
+  }
   if (!SolveGrasp(*in, st, s)) {
     in->last_error = "grasp of primitive " + std::to_string(s->primitive) +
                      " failed (primitive at the shoulder or bad input)";
@@ -305,13 +318,14 @@ bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
   if (s->grasp.pose == GripPoseType::kButton) AimFingertip(ctx, *in, st, s);
   GlueGrasp(st, s);
   const GraspResult& g = s->grasp;
-  const ArmIkResult fin =
-      SolveArm(ctx, *in, st, *s, g.p_WT, g.hand_long_W, g.hand_back_W);
+  const ArmIkResult fin = SolveArm(ctx, *in, st, *s, g.p_WT, g.hand_long_W,
+                                   g.hand_back_W, s->swivel_hint_deg);
   if (fin.status != IkStatus::kOk) {
     in->last_error = "arm IK refused its input";
     return false;
   }
   s->reached = fin.reached;
+  s->swivel_hint_deg = fin.swivel_deg;
   const Character& c = *in->ch->character;
   const ArmOutputRig& rig = *s->rig;
   if (start) {
@@ -379,13 +393,15 @@ void StepHold(const Context& ctx, Interaction* in, ArmSolver* s,
     GluedWorld(st, s->glue, &p_WC, &long_W, &back_W);
     const ArmRig& a = s->rig->bones.rig;
     const Vec3 p_WT = WristTarget(a, p_WC, long_W, back_W);
-    const ArmIkResult ik = SolveArm(ctx, *in, st, *s, p_WT, long_W, back_W);
+    const ArmIkResult ik = SolveArm(ctx, *in, st, *s, p_WT, long_W, back_W,
+                                    s->swivel_hint_deg, kHeldSwivelStepDeg);
     if (ik.status == IkStatus::kOk) {
       SlotRotations R = s->sent;
       ArmLocalFromWorld(*s->rig, ik.pose, ik.wrist_twist_deg, st.R_W_parent,
                         &R);
       CopyGroups(*s->rig, R, kGroupArm | kGroupTwist | kGroupHand, &s->sent);
       s->reached = ik.reached;
+      s->swivel_hint_deg = ik.swivel_deg;
       s->snap = st;
       ++in->recomputes;
     } else {

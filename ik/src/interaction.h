@@ -2,6 +2,7 @@
 #ifndef OBJIK_IK_SRC_INTERACTION_H_
 #define OBJIK_IK_SRC_INTERACTION_H_
 
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -46,9 +47,11 @@ struct ArmSolver {
   int grip_variant = -1;  // GraspJob::variant chosen at the GRAB's start
                           // (GripChoiceJob); -1 = choose on the next solve
   const ArmOutputRig* rig = nullptr;
-  GraspResult grasp;           // latest, world
-  Glue glue;                   // contact frame in the object frame
-  SlotRotations open, closed;  // finger slots of the grip pose
+  double swivel_hint_deg = std::nan("");  // the last target's swivel
+                                          // (ArmSwivelJob::hint_deg)
+  GraspResult grasp;                      // latest, world
+  Glue glue;                              // contact frame in the object frame
+  SlotRotations open, closed;             // finger slots of the grip pose
   ReachMotion motion;
   SlotRotations sent;  // last values sent (all slots)
   bool reached = false;
@@ -110,10 +113,14 @@ bool Sense(const Interaction& in, const ArmSolver& s, Sensed* out,
 // Computes the grasp of the solver's primitive; false on failure. With
 // s->grip_variant < 0 the grip is chosen first (GripChoiceJob) and kept.
 bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s);
-// Solves the arm for a wrist target with the grasp's hand axes.
+// Solves the arm for a wrist target with the given hand axes; analytic
+// solves move the swivel to where the joints take the pose (ArmSwivelJob;
+// `hint_deg`: the same target's last swivel, NaN for a new target;
+// `max_step_deg`: its bound on the step from the hint, < 0 for none).
 ArmIkResult SolveArm(const Context& ctx, const Interaction& in,
                      const Sensed& st, const ArmSolver& s, const Vec3& p_WT,
-                     const Vec3& long_W, const Vec3& back_W);
+                     const Vec3& long_W, const Vec3& back_W,
+                     double hint_deg = std::nan(""), double max_step_deg = -1);
 // The hand rotation the wrist's hinges can take for an arm solution: the
 // best fit within their limits (SplitWrist), the solution's own when the
 // split is exact or the hinges are unknown (interaction_press.cc).

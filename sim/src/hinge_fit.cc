@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "objik/ik/arm_output.h"
 #include "objik/ik/rotation.h"
 #include "objik/ik/two_hinge_fit.h"
 
@@ -55,6 +56,36 @@ HingeFitResult FitTwo(const std::vector<Hinge>& hinges, const ik::Quat& target,
   }
   const ik::TwoHingeAngles fit = ik::FitTwoHinges(two, target, near);
   return {{fit.angle[0], fit.angle[1]}, fit.error_rad};
+}
+
+// Three hinges in closed form (ik::ClosedFormHingeSplits): of the exact
+// splits within the limits the one nearest `start`; false when neither is.
+bool FitThreeExactly(const std::vector<Hinge>& hinges, const ik::Quat& target,
+                     const std::vector<double>& start, HingeFitResult* out) {
+  ik::WristHinges w;
+  w.ok = true;
+  w.twist_Z = hinges[0].axis;
+  w.first_Z = hinges[1].axis;
+  w.second_1 = hinges[2].axis;
+  w.twist_lower_rad = hinges[0].lower, w.twist_upper_rad = hinges[0].upper;
+  w.first_lower_rad = hinges[1].lower, w.first_upper_rad = hinges[1].upper;
+  w.second_lower_rad = hinges[2].lower, w.second_upper_rad = hinges[2].upper;
+  ik::HingeSplitCandidate split[2];
+  if (!ik::ClosedFormHingeSplits(w, target, start[0], split)) return false;
+  const ik::HingeSplitCandidate* best = nullptr;
+  double best_move = 0;
+  for (const ik::HingeSplitCandidate& c : split) {
+    if (!c.split.exact) continue;
+    const double move = std::abs(c.split.twist_rad - start[0]) +
+                        std::abs(c.split.first_rad - start[1]) +
+                        std::abs(c.split.second_rad - start[2]);
+    if (best == nullptr || move < best_move) best = &c, best_move = move;
+  }
+  if (best == nullptr) return false;
+  out->angles = {best->split.twist_rad, best->split.first_rad,
+                 best->split.second_rad};
+  out->error_rad = RotationAngle(HingeRotation(hinges, out->angles), target);
+  return true;
 }
 
 }  // namespace
@@ -119,6 +150,8 @@ HingeFitResult FitHinges(const std::vector<Hinge>& hinges,
   if (hinges.size() == 2) return FitTwo(hinges, target, start);
   std::vector<double> begin = start;
   begin.resize(hinges.size(), 0.0);
+  HingeFitResult exact;
+  if (FitThreeExactly(hinges, target, begin, &exact)) return exact;
   HingeFitResult best = RefineHinges(hinges, target, begin);
   if (best.error_rad > 1e-9) {
     HingeFitResult from_zero =

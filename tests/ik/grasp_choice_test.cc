@@ -48,17 +48,20 @@ std::vector<GripChoiceJob> RandomChoices(int count) {
   return jobs;
 }
 
-// The analytic solve of one variant's grip.
+// The analytic solve of one variant's grip, its swivel moved to where the
+// wrist takes the hand (ArmSwivelJob).
 ArmIkResult SolveVariant(const GripChoiceJob& job, int variant,
                          GraspResult* grasp) {
   GraspJob g = job.grasp;
   g.variant = variant;
   *grasp = g.Run();
-  ArmIkJob arm = job.arm;
-  arm.p_WT = grasp->p_WT;
-  arm.hand_long_W = grasp->hand_long_W;
-  arm.hand_back_W = grasp->hand_back_W;
-  return arm.Run();
+  ArmSwivelJob arm;
+  arm.arm = job.arm;
+  arm.arm.p_WT = grasp->p_WT;
+  arm.arm.hand_long_W = grasp->hand_long_W;
+  arm.arm.hand_back_W = grasp->hand_back_W;
+  arm.ranges = job.ranges;
+  return arm.Run().ik;
 }
 
 TEST(WristRangeExcessDeg, SumsTheDegreesBeyondEachRange) {

@@ -25,7 +25,7 @@ TEST(GraspVariantCount, LeavesFreedomOnlyToCylindersAndOneHandBoxes) {
             6);
   EXPECT_EQ(GraspVariantCount(
                 MakeJob(PrimitiveType::kBox, p, kId, {0.12, 0.08, 0.015})),
-            4);
+            8);
   EXPECT_EQ(GraspVariantCount(
                 MakeJob(PrimitiveType::kBox, p, kId, {0.2, 0.35, 0.25})),
             1);  // flat hands
@@ -113,6 +113,29 @@ TEST(GraspBox, AlternativesGripAlongTheMiddleEdgeOrFromTheOtherSide) {
       // the fingers still close around the shortest edge
       EXPECT_EQ(r.pose, GripPoseType::kBox);
       EXPECT_DOUBLE_EQ(r.size_m, 0.03);
+    }
+  }
+}
+
+TEST(GraspBox, TheLastAlternativesGripTheFarFace) {
+  for (Arm arm : {Arm::kRight, Arm::kLeft}) {
+    const double y = arm == Arm::kRight ? -0.15 : 0.15;
+    GraspJob job = MakeJob(PrimitiveType::kBox, {0.45, y, 1.0}, kId,
+                           {0.12, 0.08, 0.015}, arm);
+    for (int v = 0; v < 4; ++v) {
+      job.variant = v;
+      const GraspResult near = job.Run();
+      job.variant = v + 4;
+      const GraspResult far = job.Run();
+      ASSERT_EQ(far.status, IkStatus::kOk);
+      // the contact mirrored through the box centre, the palm facing in
+      EXPECT_NEAR(glm::length(far.p_WC - job.p_WO + (near.p_WC - job.p_WO)), 0,
+                  1e-12)
+          << v;
+      EXPECT_GT(glm::length(far.p_WC - job.p_WS),
+                glm::length(near.p_WC - job.p_WS));
+      EXPECT_LT(glm::dot(far.hand_back_W, near.hand_back_W), 0) << v;
+      EXPECT_EQ(far.pose, GripPoseType::kBox);
     }
   }
 }

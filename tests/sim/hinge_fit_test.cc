@@ -25,6 +25,53 @@ TEST(FitHinges, RecoversReachableRotationsOfThreeAxesExactly) {
   }
 }
 
+// The humanoid's shoulder (flexion, abduction, rotation; limits of
+// scenes/humanoid_body.xml): a rotation within the limits is taken exactly
+// and within them from any start, also where a local fit from that start
+// stops at a limit.
+TEST(FitHinges, ThreeLimitedHingesAreTakenExactlyFromAnyStart) {
+  constexpr double kDeg = M_PI / 180;
+  const std::vector<Hinge> hinges = {{{0, -1, 0}, -60 * kDeg, 180 * kDeg},
+                                     {{-1, 0, 0}, -30 * kDeg, 180 * kDeg},
+                                     {{0, 0, 1}, -90 * kDeg, 90 * kDeg}};
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  auto draw = [&] {
+    std::vector<double> a(3);
+    for (int k = 0; k < 3; ++k) {
+      a[k] = hinges[k].lower + u(rng) * (hinges[k].upper - hinges[k].lower);
+    }
+    return a;
+  };
+  int stuck = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const ik::Quat target = HingeRotation(hinges, draw());
+    const std::vector<double> start = draw();
+    const HingeFitResult fit = FitHinges(hinges, target, start);
+    EXPECT_LT(fit.error_rad, 1e-9) << "trial " << trial;
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_GE(fit.angles[k], hinges[k].lower - 1e-12);
+      EXPECT_LE(fit.angles[k], hinges[k].upper + 1e-12);
+    }
+    stuck += RefineHinges(hinges, target, start).error_rad > 1e-6;
+  }
+  EXPECT_GT(stuck, 0);  // the local fit alone does stop at limits here
+}
+
+TEST(FitHinges, OfTwoExactSplitsKeepsTheOneNearTheStart) {
+  const std::vector<Hinge> hinges = {
+      {{1, 0, 0}, -3.1, 3.1}, {{0, 1, 0}, -3.1, 3.1}, {{0, 0, 1}, -3.1, 3.1}};
+  const std::vector<double> a = {0.4, 0.5, 0.3};
+  // the other split of the same rotation (x, y, z Euler angles)
+  const std::vector<double> b = {a[0] - M_PI, M_PI - a[1], a[2] - M_PI};
+  const ik::Quat target = HingeRotation(hinges, a);
+  ASSERT_LT(RotationAngle(HingeRotation(hinges, b), target), 1e-12);
+  for (const auto& start : {a, b}) {
+    const HingeFitResult fit = FitHinges(hinges, target, start);
+    for (int k = 0; k < 3; ++k) EXPECT_NEAR(fit.angles[k], start[k], 1e-9);
+  }
+}
+
 TEST(FitHinges, SkewAxesAreRecoveredToo) {
   const std::vector<Hinge> hinges = {
       {glm::normalize(ik::Vec3(1, 0.3, 0)), -2, 2},

@@ -93,6 +93,11 @@ struct ArmOutputRig {
   // The wrist's hinges when the character describes them (else ok = false
   // and the hand's twist is the arm IK's swing-twist one).
   WristHinges wrist;
+  // The upper arm's three hinges (the shoulder) in the same form when the
+  // character describes them (else ok = false): R_FZ its parent-local
+  // rotation at zero angles, twist_Z, first_Z, second_1 its hinge axes in
+  // order (HingeChain), the limits theirs.
+  WristHinges shoulder;
   // Whether OutputTwistDeg splits the hand over `wrist` (off: the arm IK's
   // swing-twist split, the host best-fitting the hand's hinges, which a
   // flexion-then-deviation wrist cannot take exactly at large angles).
@@ -116,6 +121,28 @@ ArmOutputRig BuildArmOutputRig(const Character& character,
 WristSplit SplitWrist(const ArmOutputRig& rig, const Quat& R_FH,
                       double near_twist_rad);
 
+// One closed-form split of a rotation over three hinges.
+struct HingeSplitCandidate {
+  WristSplit split;         // τ, θ1, θ2 (each wrapped toward its limits)
+  double excess_rad = 0;    // summed distance outside the limits
+  double residual_rad = 0;  // angle between its rotation and the target
+};
+
+// The two closed-form splits of R = w.R_FZ · Rot(w.twist_Z, τ) ·
+// Rot(w.first_Z, θ1) · Rot(w.second_1, θ2) (any three hinges with the
+// WristHinges layout, w.ok set by the caller), τ wrapped nearest
+// `near_twist_rad`; exact (residual ≈ 0) unless R is out of the chain's
+// reach. False when R cannot be split (second_1 along first_Z).
+bool ClosedFormHingeSplits(const WristHinges& w, const Quat& R,
+                           double near_twist_rad, HingeSplitCandidate out[2]);
+
+// Of the two closed-form splits of R over the hinges `w` (as
+// ClosedFormHingeSplits), the smaller sum of the angles beyond their limits
+// plus the split's residual [rad] (no constrained fit); NaN when R cannot
+// be split.
+double HingeLimitExcessRad(const WristHinges& w, const Quat& R,
+                           double near_twist_rad);
+
 // How far [rad] R_FH lies beyond the wrist's hinge limits (rig.wrist): of
 // SplitWrist's two closed-form splits the smaller sum of the angles beyond
 // their limits plus the split's residual; 0 when SplitWrist is exact. A
@@ -123,6 +150,12 @@ WristSplit SplitWrist(const ArmOutputRig& rig, const Quat& R_FH,
 // hinge axes are degenerate.
 double WristLimitExcessRad(const ArmOutputRig& rig, const Quat& R_FH,
                            double near_twist_rad);
+
+// How far [rad] R_PU, the upper arm's rotation relative to its parent,
+// lies beyond the shoulder's hinge limits (rig.shoulder), as
+// WristLimitExcessRad; 0 when the hinges take it exactly within their
+// limits. NaN when rig.shoulder.ok is false.
+double ShoulderLimitExcessRad(const ArmOutputRig& rig, const Quat& R_PU);
 
 // The hand twist [deg] the twist bones share for this pose: with
 // rig.use_wrist_hinges and rig.wrist.ok, SplitWrist's (exact, or the best

@@ -122,8 +122,10 @@ inline constexpr std::array<double, 3> kCylinderPivotDrops{
 // Box one-hand alternatives (thesis §5.3.3: "in most cases" along the
 // longest edge, and "whether the hand grips from above or from below" —
 // usually thumb up): the long axis along the longest or the middle edge,
-// pointing away from the body or flipped (the grip from the other side).
-inline constexpr int kBoxOneHandVariants = 4;
+// pointing away from the body or flipped (the grip from the other side);
+// then the same four on the face farther from the shoulder, which SPEC §4
+// rule 3 does not allow, for when no grip of the near face fits.
+inline constexpr int kBoxOneHandVariants = 8;
 
 // How many alternative grips the SPEC §4 rules allow for this job's
 // primitive (1 when they leave no freedom: sphere, edge, button, flat box).

@@ -7,26 +7,10 @@
 
 #include "objik/ik/arm_ik.h"
 #include "objik/ik/arm_output.h"
+#include "objik/ik/arm_swivel.h"
 #include "objik/ik/grasp.h"
 
 namespace objik::ik {
-
-// The wrist's joint ranges in the arm IK's wrist angles (WristAngles) [deg].
-// Defaults: the human ranges (SPEC §6 step 5) as scenes/humanoid_body.xml
-// models them (flexion 80°, extension 70°, radial 20°, ulnar 35°, forearm
-// pronation / supination 85°).
-struct WristRanges {
-  double ext_min_deg = -80, ext_max_deg = 70;      // flexion (−) .. extension
-  double ulnar_min_deg = -20, ulnar_max_deg = 35;  // radial (−) .. ulnar
-  double twist_min_deg = -85, twist_max_deg = 85;  // about the forearm
-};
-
-// How far wrist angles lie outside `ranges`: the sum over the three angles
-// of the degrees beyond their range (0 = within every range).
-double WristRangeExcessDeg(const WristAngles& angles,
-                           const WristRanges& ranges);
-// The same for the wrist angles of an arm IK result.
-double WristRangeExcessDeg(const ArmIkResult& ik, const WristRanges& ranges);
 
 // How far [deg] the hand misses the rotation R_FH (relative to the forearm)
 // when the character's wrist hinges (rig.wrist, SplitWrist) turn it as close
@@ -42,15 +26,14 @@ struct GripChoiceResult {
   int variant = 0;        // the chosen GraspJob::variant
   int tried = 0;          // variants solved (1 when the usual grip fits)
   GraspResult grasp;      // the chosen grip
-  ArmIkResult ik;         // the analytic solve for it
-  double excess_deg = 0;  // the chosen grip's score [deg]: with the wrist's
-                          // hinges WristLimitExcessRad, else
-                          // WristRangeExcessDeg
+  ArmIkResult ik;         // the analytic solve for it (ArmSwivelJob)
+  double excess_deg = 0;  // the chosen grip's score [deg]: WristExcessDeg
 };
 
 // Chooses the grip of one arm on one primitive (SPEC §4, §6): the first
 // variant, in GraspJob::variant order (0 = the usual grip), that the arm
-// reaches with the wrist within its ranges; when none does, of all
+// reaches with the wrist within its ranges at the swivel ArmSwivelJob
+// chooses for it; when none does, of all
 // variants the one reached, then least beyond the ranges, then nearest the
 // functional hand position (ties: the lower variant). "Within the ranges":
 // with `output` describing the wrist's hinges (output->wrist.ok), the
@@ -62,7 +45,9 @@ struct GripChoiceJob {
   ArmIkJob arm;    // rig, axes, shoulder, arm; target and hand axes ignored;
                    // always solved analytically
   WristRanges ranges;
-  const ArmOutputRig* output = nullptr;  // optional: the arm's wrist hinges
+  const ArmOutputRig* output = nullptr;  // optional: the arm's wrist and
+                                         // shoulder hinges
+  Quat R_W_parent{1, 0, 0, 0};           // the upper arm's parent bone, world
 
   // True when grasp and arm validate (with the usual grip's target).
   bool Validate() const;

@@ -31,10 +31,11 @@ struct HingeFitResult {
 // clamped to each hinge's limits. One hinge is solved in closed form (the
 // twist of `target` about the axis, clamped), two in closed form too (the
 // global optimum within the limits, ik::FitTwoHinges; of equal optima the
-// one nearest `start`), three by RefineHinges starting from `start` (the
-// current angles, for continuity), and also from zero when that does not
-// reach the target. Exact (error < 1e-9) whenever
-// the target is reachable by three independent axes within the limits.
+// one nearest `start`), three in closed form when an exact split lies
+// within the limits (ik::ClosedFormHingeSplits; of two, the one nearest
+// `start`), else by RefineHinges starting from `start` (the current
+// angles, for continuity), and also from zero when that does not reach the
+// target.
 // Throws std::invalid_argument for more than kMaxFitHinges hinges. Allocates
 // only the result.
 HingeFitResult FitHinges(const std::vector<Hinge>& hinges,
