@@ -18,13 +18,15 @@ constexpr double kDegToRad = M_PI / 180.0;
 // A split this close to the limits is exact [rad] (as SplitWrist's).
 constexpr double kExactRad = 1e-7;
 // The search: samples this far apart [deg]; the boundary between a sample
-// the joints take and one they do not is bisected this often (5° / 2^10 =
-// 0.005°); from a hint, the boundary is looked for within this much of it
-// [deg] and bisected this often (1° / 2^8 = 0.004°).
+// the joints take and one they do not is bisected this often (5° / 2^6 =
+// 0.08°); from a hint, the boundary is looked for within this much of it
+// [deg] and bisected this often (1° / 2^4 = 0.06°). The end kept is the
+// one the joints take, so the bisection only decides how near the rule's
+// swivel the elbow comes, not how exact the hand is.
 constexpr double kSampleStepDeg = 5;
-constexpr int kBisections = 10;
+constexpr int kBisections = 6;
 constexpr double kHintBracketDeg = 1;
-constexpr int kHintBisections = 8;
+constexpr int kHintBisections = 4;
 // A degree beyond the shoulder's limits counts as this many beyond the
 // wrist's: clamped there the whole arm, and the wrist with it, leaves its
 // target, while clamped at the wrist only the hand turns.
@@ -205,7 +207,8 @@ ArmSwivelResult ArmSwivelJob::Run() const {
   double chosen = rule_deg;
   if (!solver.Takes(std::nan(""))) {
     chosen = hinted ? FromHint(&solver, hint_deg, rule_deg) : std::nan("");
-    if (std::isnan(chosen)) chosen = Search(&solver, rule_deg);
+    if (std::isnan(chosen))
+      chosen = search ? Search(&solver, rule_deg) : rule_deg;
   }
   if (hinted && max_step_deg >= 0 && chosen == rule_deg) {
     // back to the rule's swivel by at most max_step_deg per solve (a held
@@ -213,8 +216,11 @@ ArmSwivelResult ArmSwivelJob::Run() const {
     chosen =
         std::clamp(chosen, hint_deg - max_step_deg, hint_deg + max_step_deg);
   }
-  if (chosen != rule_deg) result.ik = solver.Solve(chosen);
-  result.excess_deg = ArmExcessDeg(output, ranges, R_W_parent, result.ik);
+  const double key = chosen == rule_deg ? std::nan("") : chosen;
+  result.ik = solver.Solve(key);
+  result.excess_deg = solver.Takes(key)
+                          ? 0
+                          : ArmExcessDeg(output, ranges, R_W_parent, result.ik);
   result.solves = solver.solves();
   return result;
 }

@@ -154,6 +154,12 @@ bool Sense(const Interaction& in, const ArmSolver& s, Sensed* out,
 
 namespace {
 
+// A held target where no swivel fitted has its swivels searched on every
+// this many solves (in between, the rule's and the hint's bracket only: a
+// fitting stretch that appears is taken up to 7 solves late, 14 ms at
+// 500 Hz).
+constexpr int kMissedSearchEvery = 8;
+
 // The arm IK job of one arm for the current pose (target and hand axes
 // left to the caller).
 ArmIkJob ArmJob(const Context& ctx, const Interaction& in, const Sensed& st,
@@ -208,21 +214,25 @@ bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s) {
 
 ArmIkResult SolveArm(const Context& ctx, const Interaction& in,
                      const Sensed& st, const ArmSolver& s, const Vec3& p_WT,
-                     const Vec3& long_W, const Vec3& back_W, double hint_deg,
-                     double max_step_deg) {
+                     const Vec3& long_W, const Vec3& back_W,
+                     const SwivelOptions& options, double* excess_deg) {
   ArmIkJob job = ArmJob(ctx, in, st, s);
   job.p_WT = p_WT;
   job.hand_long_W = long_W;
   job.hand_back_W = back_W;
+  if (excess_deg != nullptr) *excess_deg = 0;
   if (ctx.method != IkMethod::kAnalytic) return job.Run();
-  // the analytic swivel moved to where the wrist's joints take the hand
+  // the analytic swivel moved to where the arm's joints take the pose
   ArmSwivelJob swivel;
   swivel.arm = job;
   if (s.rig->use_wrist_hinges) swivel.output = s.rig;
-  swivel.hint_deg = hint_deg;
-  swivel.max_step_deg = max_step_deg;
   swivel.R_W_parent = st.R_W_parent;
-  return swivel.Run().ik;
+  swivel.hint_deg = options.hint_deg;
+  swivel.max_step_deg = options.max_step_deg;
+  swivel.search = options.search;
+  const ArmSwivelResult r = swivel.Run();
+  if (excess_deg != nullptr) *excess_deg = r.excess_deg;
+  return r.ik;
 }
 
 void PlanFingers(ArmSolver* s) {
@@ -308,6 +318,7 @@ bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
   if (start) {
     s->grip_variant = -1;  // a new GRAB chooses its grip anew
     s->swivel_hint_deg = std::nan("");
+    s->swivel_misses = 0;
   }
   if (!SolveGrasp(*in, st, s)) {
     in->last_error = "grasp of primitive " + std::to_string(s->primitive) +
@@ -318,8 +329,10 @@ bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
   if (s->grasp.pose == GripPoseType::kButton) AimFingertip(ctx, *in, st, s);
   GlueGrasp(st, s);
   const GraspResult& g = s->grasp;
-  const ArmIkResult fin = SolveArm(ctx, *in, st, *s, g.p_WT, g.hand_long_W,
-                                   g.hand_back_W, s->swivel_hint_deg);
+  SwivelOptions again;
+  again.hint_deg = s->swivel_hint_deg;
+  const ArmIkResult fin =
+      SolveArm(ctx, *in, st, *s, g.p_WT, g.hand_long_W, g.hand_back_W, again);
   if (fin.status != IkStatus::kOk) {
     in->last_error = "arm IK refused its input";
     return false;
@@ -393,8 +406,15 @@ void StepHold(const Context& ctx, Interaction* in, ArmSolver* s,
     GluedWorld(st, s->glue, &p_WC, &long_W, &back_W);
     const ArmRig& a = s->rig->bones.rig;
     const Vec3 p_WT = WristTarget(a, p_WC, long_W, back_W);
-    const ArmIkResult ik = SolveArm(ctx, *in, st, *s, p_WT, long_W, back_W,
-                                    s->swivel_hint_deg, kHeldSwivelStepDeg);
+    // where nothing fitted, the swivels are searched every few solves only
+    SwivelOptions held;
+    held.hint_deg = s->swivel_hint_deg;
+    held.max_step_deg = kHeldSwivelStepDeg;
+    held.search = s->swivel_misses % kMissedSearchEvery == 0;
+    double excess_deg = 0;
+    const ArmIkResult ik =
+        SolveArm(ctx, *in, st, *s, p_WT, long_W, back_W, held, &excess_deg);
+    s->swivel_misses = excess_deg > 0 ? s->swivel_misses + 1 : 0;
     if (ik.status == IkStatus::kOk) {
       SlotRotations R = s->sent;
       ArmLocalFromWorld(*s->rig, ik.pose, ik.wrist_twist_deg, st.R_W_parent,

@@ -49,9 +49,10 @@ struct ArmSolver {
   const ArmOutputRig* rig = nullptr;
   double swivel_hint_deg = std::nan("");  // the last target's swivel
                                           // (ArmSwivelJob::hint_deg)
-  GraspResult grasp;                      // latest, world
-  Glue glue;                              // contact frame in the object frame
-  SlotRotations open, closed;             // finger slots of the grip pose
+  int swivel_misses = 0;       // HOLD solves in a row where no swivel fitted
+  GraspResult grasp;           // latest, world
+  Glue glue;                   // contact frame in the object frame
+  SlotRotations open, closed;  // finger slots of the grip pose
   ReachMotion motion;
   SlotRotations sent;  // last values sent (all slots)
   bool reached = false;
@@ -113,14 +114,23 @@ bool Sense(const Interaction& in, const ArmSolver& s, Sensed* out,
 // Computes the grasp of the solver's primitive; false on failure. With
 // s->grip_variant < 0 the grip is chosen first (GripChoiceJob) and kept.
 bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s);
+// How SolveArm moves an analytic swivel (ArmSwivelJob): `hint_deg` the same
+// target's last swivel (NaN for a new target), `max_step_deg` the bound on
+// a return to the rule's swivel from it (< 0: none), `search` false to try
+// only the rule's swivel and the hint's bracket.
+struct SwivelOptions {
+  double hint_deg = std::nan("");
+  double max_step_deg = -1;
+  bool search = true;
+};
 // Solves the arm for a wrist target with the given hand axes; analytic
-// solves move the swivel to where the joints take the pose (ArmSwivelJob;
-// `hint_deg`: the same target's last swivel, NaN for a new target;
-// `max_step_deg`: its bound on the step from the hint, < 0 for none).
+// solves move the swivel to where the joints take the pose (ArmSwivelJob),
+// its ArmExcessDeg in *excess_deg when given (0 for the other methods).
 ArmIkResult SolveArm(const Context& ctx, const Interaction& in,
                      const Sensed& st, const ArmSolver& s, const Vec3& p_WT,
                      const Vec3& long_W, const Vec3& back_W,
-                     double hint_deg = std::nan(""), double max_step_deg = -1);
+                     const SwivelOptions& swivel = {},
+                     double* excess_deg = nullptr);
 // The hand rotation the wrist's hinges can take for an arm solution: the
 // best fit within their limits (SplitWrist), the solution's own when the
 // split is exact or the hinges are unknown (interaction_press.cc).

@@ -107,7 +107,7 @@ TEST(ArmSwivelJob, ElseTakesTheNearestSwivelWhereTheWristTakesTheHand) {
     }
     // the 5° samples find every feasible stretch of these targets
     EXPECT_EQ(r.excess_deg, 0);
-    EXPECT_NEAR(r.ik.swivel_deg, nearest, 0.06);
+    EXPECT_NEAR(r.ik.swivel_deg, nearest, 0.05 + 5.0 / 64);
     ++moved;
   }
   EXPECT_GT(moved, 10);   // the case occurs
@@ -126,7 +126,7 @@ TEST(ArmSwivelJob, FromAHintTheNearbyBoundaryInFewerSolves) {
       if (held.hint_deg < kMinDeg || held.hint_deg > kMaxDeg) continue;
       const ArmSwivelResult r = held.Run();
       EXPECT_EQ(r.excess_deg, 0);
-      EXPECT_NEAR(r.ik.swivel_deg, first.ik.swivel_deg, 0.01);
+      EXPECT_NEAR(r.ik.swivel_deg, first.ik.swivel_deg, 5.0 / 64 + 1.0 / 16);
       fewer += r.solves < first.solves / 2;  // else a feasible stretch
       ++tried;                               // narrower than the bracket
     }

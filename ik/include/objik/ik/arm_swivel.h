@@ -59,10 +59,10 @@ struct ArmSwivelResult {
 // Solves one arm analytically (SPEC §6) and, when the joints cannot take
 // the pose at the rule's swivel ψ0 (ArmExcessDeg > 0), moves the swivel
 // within [25°, 100°] to the nearest one at which they do (sampled every 5°,
-// the boundary bisected to 0.005°); where they take it nowhere, the swivel
+// the boundary bisected to 0.08°); where they take it nowhere, the swivel
 // stays ψ0. With `hint_deg` (the last solve's swivel for the same
 // target), a boundary within 1° of the hint is taken instead (bisected to
-// 0.004°: the same swivel while the boundary moves less than that per
+// 0.06°: the same swivel while the boundary moves less than that per
 // solve, for a third of the solves); with `max_step_deg` too, a return to
 // ψ0 moves from the hint by at most that per solve (a held elbow does not
 // jump where the fitting stretch it followed vanishes). The swivel does
@@ -77,6 +77,9 @@ struct ArmSwivelJob {
   Quat R_W_parent{1, 0, 0, 0};           // the upper arm's parent bone, world
   double hint_deg = std::nan("");
   double max_step_deg = -1;  // < 0: no bound
+  // false: only the rule's swivel and the hint's bracket are tried (a held
+  // target where nothing fitted on the last solves; ψ0 when neither fits)
+  bool search = true;
 
   // True when arm validates (with swivel_deg NaN).
   bool Validate() const;
