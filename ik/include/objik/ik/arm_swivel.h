@@ -66,9 +66,9 @@ struct ArmSwivelResult {
 // solve, for a third of the solves); with `max_step_deg` too, a return to
 // ψ0 moves from the hint by at most that per solve (a held elbow does not
 // jump where the fitting stretch it followed vanishes). The swivel does
-// not move the
-// wrist, so the wrist target is met as before. Nothing is kept but the
-// hint, so a simulated arm driven toward the pose is not shaken by it.
+// not move the wrist, so the wrist target is met as before. Nothing is
+// kept but the hint, so a simulated arm driven toward the pose is not
+// shaken by it.
 struct ArmSwivelJob {
   ArmIkJob arm;  // solved analytically; arm.swivel_deg is ignored
   const ArmOutputRig* output = nullptr;  // optional: the wrist's and the
