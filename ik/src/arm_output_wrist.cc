@@ -344,13 +344,10 @@ bool ClosedFormHingeSplits(const WristHinges& w, const Quat& R,
 
 double HingeLimitExcessRad(const WristHinges& w, const Quat& R,
                            double near_twist_rad) {
-  Quat M;
-  Candidate one, two;
-  if (!ClosedFormSplits(w, R, near_twist_rad, &M, &one, &two)) {
-    return std::nan("");
-  }
-  return std::min(one.excess_rad + one.residual_rad,
-                  two.excess_rad + two.residual_rad);
+  HingeSplitCandidate c[2];
+  if (!ClosedFormHingeSplits(w, R, near_twist_rad, c)) return std::nan("");
+  return std::min(c[0].excess_rad + c[0].residual_rad,
+                  c[1].excess_rad + c[1].residual_rad);
 }
 
 double WristLimitExcessRad(const ArmOutputRig& rig, const Quat& R_FH,

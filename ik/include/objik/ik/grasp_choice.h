@@ -27,19 +27,18 @@ struct GripChoiceResult {
   int tried = 0;          // variants solved (1 when the usual grip fits)
   GraspResult grasp;      // the chosen grip
   ArmIkResult ik;         // the analytic solve for it (ArmSwivelJob)
-  double excess_deg = 0;  // the chosen grip's score [deg]: WristExcessDeg
+  double excess_deg = 0;  // the chosen grip's score [deg]: ArmExcessDeg
 };
 
 // Chooses the grip of one arm on one primitive (SPEC §4, §6): the first
 // variant, in GraspJob::variant order (0 = the usual grip), that the arm
-// reaches with the wrist within its ranges at the swivel ArmSwivelJob
-// chooses for it; when none does, of all
-// variants the one reached, then least beyond the ranges, then nearest the
-// functional hand position (ties: the lower variant). "Within the ranges":
-// with `output` describing the wrist's hinges (output->wrist.ok), the
-// hinges take the hand's rotation exactly within their limits
-// (WristLimitExcessRad, its excess is the score); else the arm IK's wrist
-// angles lie within `ranges` (WristRangeExcessDeg).
+// reaches with its joints taking the pose at the swivel ArmSwivelJob
+// chooses for it; when none does, of all variants the one reached, then
+// least beyond the limits, then nearest the functional hand position
+// (ties: the lower variant). The score is ArmExcessDeg: with `output`
+// describing the wrist's hinges, how far they (and, when described, the
+// shoulder's) are from taking the pose exactly within their limits; else
+// how far the arm IK's wrist angles lie outside `ranges`.
 struct GripChoiceJob {
   GraspJob grasp;  // the primitive and body; `variant` is ignored
   ArmIkJob arm;    // rig, axes, shoulder, arm; target and hand axes ignored;
