@@ -31,4 +31,7 @@ endif()
 if(TARGET objik_cli)
   set(OBJIK_TEST_LIBS_objik_exp_tests objik_cli)
   objik_test_binary(objik_exp_tests experiments)
+  # the drivers' shared helpers (experiments/src/*.h) are tested on their own
+  target_include_directories(objik_exp_tests PRIVATE
+    ${PROJECT_SOURCE_DIR}/experiments/src)
 endif()

@@ -68,13 +68,13 @@ ik::Quat RandomTilt(TrialRandom* random, double max_deg);
 
 // One arm's pose against the interaction's contact (Framework::Info).
 struct ArmMeasure {
-  bool valid = false;            // the contact was solved
-  double palm_err_mm = 0;        // palm point vs contact point
-  double wrist_err_mm = 0;       // wrist vs the contact's wrist target
-  double axis_err_deg = 0;       // larger of the long / back axis angles
-  double wrist_ext_deg = 0;      // wrist extension (+) / flexion (−)
-  double wrist_ulnar_deg = 0;    // ulnar (+) / radial (−) deviation
-  double comfort_dev_deg = 0;    // |(ext, ulnar) − (20°, 10°)|
+  bool valid = false;          // the contact was solved
+  double palm_err_mm = 0;      // palm point vs contact point
+  double wrist_err_mm = 0;     // wrist vs the contact's wrist target
+  double axis_err_deg = 0;     // larger of the long / back axis angles
+  double wrist_ext_deg = 0;    // wrist extension (+) / flexion (−)
+  double wrist_ulnar_deg = 0;  // ulnar (+) / radial (−) deviation
+  double comfort_dev_deg = 0;  // |(ext, ulnar) − (20°, 10°)|
   // The wrist angles the contact frame asks for, relative to the forearm
   // as it is now (beyond the joint ranges, the hand cannot match it).
   double want_ext_deg = std::nan("");
@@ -85,8 +85,8 @@ struct ArmMeasure {
   // described wrist hinges the wanted angles' excess over ik::WristRanges):
   // > 0 = no arm solve puts this forearm's hand on the contact frame.
   double want_miss_deg = std::nan("");
-  ik::Vec3 p_W_palm{0.0};        // palm point now
-  ik::Vec3 p_WC{0.0};            // contact point now
+  ik::Vec3 p_W_palm{0.0};  // palm point now
+  ik::Vec3 p_WC{0.0};      // contact point now
 };
 
 // An object's pose as the scene places it (world).
@@ -110,9 +110,9 @@ class TrialWorld {
   // Unpins every object, restores moved fixed bodies, resets the
   // simulation and starts a fresh framework (config's method and `policy`)
   // hooked into the stepper. Every free object but `keep` is parked.
-  void ResetTrial(const sim::MujocoObject* keep,
-                  ik::RecomputePolicy policy =
-                      ik::RecomputePolicy::kThesisRules);
+  void ResetTrial(
+      const sim::MujocoObject* keep,
+      ik::RecomputePolicy policy = ik::RecomputePolicy::kThesisRules);
   // Switches collisions off for the static scenery (every body outside the
   // character and the objects, except the world body with the floor), so
   // placements inside the table are reached through it (reach, track).
@@ -135,6 +135,10 @@ class TrialWorld {
   // Shoulder (upper-arm origin) of `arm` in the rest pose, world [m].
   const ik::Vec3& rest_shoulder(ik::Arm arm) const {
     return rest_shoulder_[ik::ArmIndex(arm)];
+  }
+  // World rotation of the bone `arm`'s upper arm hangs from, rest pose.
+  const ik::Quat& rest_parent_rotation(ik::Arm arm) const {
+    return rest_parent_[ik::ArmIndex(arm)];
   }
   // The pose `object` has in the scene file (before any trial moved it).
   const ScenePose& scene_pose(const sim::MujocoObject* object) const;
@@ -183,8 +187,9 @@ class TrialWorld {
   ik::Skeleton skeleton_;
   ik::ArmOutputRig rigs_[2];
   ik::Vec3 rest_shoulder_[2];
-  std::vector<bool> in_arm_[2];        // (nbody) body belongs to the arm
-  std::vector<bool> in_character_;     // (nbody)
+  ik::Quat rest_parent_[2];
+  std::vector<bool> in_arm_[2];     // (nbody) body belongs to the arm
+  std::vector<bool> in_character_;  // (nbody)
   std::vector<std::pair<int, int>> rest_pairs_[2];  // (body, body) at rest
   std::vector<MovedBody> moved_;
   std::vector<ScenePose> scene_poses_;  // by object index
@@ -217,7 +222,6 @@ ik::Quat PresentObject(const TrialWorld& tw, const PrimitiveRef& ref,
 // The IK method of --method. Throws std::invalid_argument naming the
 // option otherwise.
 ik::IkMethod ParseIkMethod(const std::string& method);
-
 
 }  // namespace objik::exp
 

@@ -57,15 +57,15 @@ ik::Quat PresentObject(const TrialWorld& tw, const PrimitiveRef& ref,
   if (ref.type == ik::PrimitiveType::kButton) {
     const ik::Primitive& p = ref.object->Primitives()[ref.index];
     const ik::Vec3 n_O = p.R_OP * ik::Vec3(0, 0, 1);
-    return glm::normalize(
-        RandomTilt(random, tilt_deg) *
-        RotationBetween(n_O, glm::normalize(p_WS - p_WP)));
+    return glm::normalize(RandomTilt(random, tilt_deg) *
+                          RotationBetween(n_O, glm::normalize(p_WS - p_WP)));
   }
   const ScenePose& scene = tw.scene_pose(ref.object);
+  // Azimuth counts toward the right, a positive turn about up toward the
+  // left: the placement's azimuth past the scene's is a negative turn
   const double yaw =
-      Azimuth(axes, p_WP - p_WS) -
-      Azimuth(axes, scene.p_WO - tw.rest_shoulder(ik::Arm::kRight)) +
-      (arm == ik::Arm::kLeft ? M_PI : 0) +
+      Azimuth(axes, scene.p_WO - tw.rest_shoulder(ik::Arm::kRight)) -
+      Azimuth(axes, p_WP - p_WS) + (arm == ik::Arm::kLeft ? M_PI : 0) +
       random->Uniform(-yaw_deg, yaw_deg) / kRadToDeg;
   return glm::normalize(RandomTilt(random, tilt_deg) *
                         glm::angleAxis(yaw, axes.up) * scene.R_WO);

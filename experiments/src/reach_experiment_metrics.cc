@@ -57,6 +57,26 @@ void SetPerKindMetrics(const CsvTable& table,
   }
 }
 
+// How often a drawn placement within reach is one the arm can grip from
+// rest (reach_experiment.cc redraws until it is): the share of placements
+// drawn for the near trials that were (presentable_draw_fraction, the
+// workspace the grip rules and joint limits cover) and the near trials
+// left without one (unpresentable).
+void SetPresentMetrics(const CsvTable& table, ResultSink* sink) {
+  const std::vector<double> far = table.Column("placed_far"),
+                            draws = table.Column("draws"),
+                            presentable = table.Column("presentable");
+  double drawn = 0, taken = 0, left = 0;
+  for (size_t i = 0; i < far.size(); ++i) {
+    if (far[i] != 0) continue;
+    drawn += draws[i];
+    taken += presentable[i];
+    left += 1 - presentable[i];
+  }
+  sink->SetMetric("presentable_draw_fraction", drawn > 0 ? taken / drawn : 0);
+  sink->SetMetric("unpresentable", left);
+}
+
 }  // namespace
 
 // Sets the CONTRACT.md reach metrics from the table.
@@ -108,6 +128,7 @@ void SetReachMetrics(const CsvTable& table,
   sink->SetMetric("axis_err_deg_max", Max(axis));
   SetPerKindMetrics(table, kinds, sink);
   SetInRangeMetrics(table, sink);
+  SetPresentMetrics(table, sink);
 }
 
 }  // namespace objik::exp

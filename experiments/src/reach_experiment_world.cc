@@ -51,6 +51,8 @@ TrialWorld::TrialWorld(const RunConfig& config)
     const int i = ik::ArmIndex(arm);
     rigs_[i] = ik::BuildArmOutputRig(character(), skeleton_, arm);
     rest_shoulder_[i] = character().BonePosition(skeleton_.arms[i].upper_arm);
+    rest_parent_[i] = character().BoneRotation(
+        character().Parent(skeleton_.arms[i].upper_arm));
     // the arm: the upper arm's body and every body below it
     const int upper = character().BodyOf(skeleton_.arms[i].upper_arm);
     in_arm_[i].assign(m->nbody, false);

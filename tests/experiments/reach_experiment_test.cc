@@ -6,6 +6,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <vector>
 
 #include "ik_experiment_testing.h"
 
@@ -65,6 +68,54 @@ TEST(ReachExperiment, SplitsOffTheTrialsTheWristCanTakeOnTheDefaultScene) {
   ASSERT_NE(summary.metrics.Find("palm_err_mm_p95_in_range"), nullptr);
   // the project's humanoid has every joint the IK's poses need
   EXPECT_EQ(summary.config.Find("arm_warning"), nullptr);
+}
+
+// The column `name` of a CSV file written by a driver (numbers; a text
+// cell reads as NaN).
+std::vector<double> CsvColumn(const std::string& path,
+                              const std::string& name) {
+  std::istringstream text(ReadText(path));
+  std::string line, cell;
+  std::getline(text, line);
+  std::istringstream header(line);
+  int index = -1;
+  for (int i = 0; std::getline(header, cell, ','); ++i) {
+    if (cell == name) index = i;
+  }
+  if (index < 0) throw std::runtime_error(path + ": no column " + name);
+  std::vector<double> values;
+  while (std::getline(text, line)) {
+    std::istringstream row(line);
+    for (int i = 0; i <= index; ++i) std::getline(row, cell, ',');
+    values.push_back(std::strtod(cell.c_str(), nullptr));
+  }
+  return values;
+}
+
+TEST(ReachExperiment, DrawsEveryTrialWithinReachAsOneTheArmCanGrip) {
+  const std::string out = FreshDir("reach_presentable");
+  const Summary summary = RunSmall("reach", 12, 1, out);
+  const std::string csv = out + "/reach.csv";
+  const std::vector<double> far = CsvColumn(csv, "placed_far"),
+                            draws = CsvColumn(csv, "draws"),
+                            presentable = CsvColumn(csv, "presentable"),
+                            in_range = CsvColumn(csv, "in_range");
+  ASSERT_EQ(far.size(), 12u);
+  for (size_t i = 0; i < far.size(); ++i) {
+    EXPECT_GE(draws[i], 1) << "trial " << i;
+    if (far[i] != 0) {
+      EXPECT_EQ(draws[i], 1) << "trial " << i;  // far trials: one draw
+      continue;
+    }
+    EXPECT_EQ(presentable[i], 1) << "trial " << i;
+    // the grip the choice found at rest is the one the GRAB ends in
+    EXPECT_EQ(in_range[i], 1) << "trial " << i;
+  }
+  const double* fraction = summary.metrics.Find("presentable_draw_fraction");
+  ASSERT_NE(fraction, nullptr);
+  EXPECT_GT(*fraction, 0);
+  EXPECT_LE(*fraction, 1);
+  EXPECT_EQ(*summary.metrics.Find("unpresentable"), 0);
 }
 
 // MuJoCo's sample humanoid (libmujoco-samples): 2-DOF shoulders, no wrist.
