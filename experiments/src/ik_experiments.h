@@ -117,7 +117,9 @@ class TrialWorld {
   // character and the objects, except the world body with the floor), so
   // placements inside the table are reached through it (reach, track).
   void ClearScenery();
-  // Pins `object` at pose (p_WO, R_WO); a fixed body is moved in the model.
+  // Pins `object` at pose (p_WO, R_WO); a fixed body is moved in the model
+  // and, as a pinned one, stops colliding (until ResetTrial), so the hand
+  // is not pushed off the pose it was given.
   void Place(sim::MujocoObject* object, const ik::Vec3& p_WO,
              const ik::Quat& R_WO);
   // Pins `object` so that its primitive `primitive` lies at p_WP with the
@@ -178,6 +180,11 @@ class TrialWorld {
     double pos[3];
     double quat[4];
   };
+  struct MutedGeom {
+    int geom;
+    int contype;
+    int conaffinity;
+  };
   std::vector<int> ArmBodies(ik::Arm arm) const;
   void RecordRestContacts();
 
@@ -192,6 +199,7 @@ class TrialWorld {
   std::vector<bool> in_character_;  // (nbody)
   std::vector<std::pair<int, int>> rest_pairs_[2];  // (body, body) at rest
   std::vector<MovedBody> moved_;
+  std::vector<MutedGeom> muted_;        // geoms of moved bodies, collisions off
   std::vector<ScenePose> scene_poses_;  // by object index
   bool have_elbow_[2] = {false, false};
   ik::Vec3 last_elbow_dir_[2];

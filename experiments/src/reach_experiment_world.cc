@@ -155,6 +155,11 @@ void TrialWorld::ResetTrial(const sim::MujocoObject* keep,
     mju_copy4(m->body_quat + 4 * moved.body, moved.quat);
   }
   moved_.clear();
+  for (const MutedGeom& g : muted_) {
+    m->geom_contype[g.geom] = g.contype;
+    m->geom_conaffinity[g.geom] = g.conaffinity;
+  }
+  muted_.clear();
   world_->Reset();
   framework_ = std::make_unique<ik::Framework>();
   framework_->SetIkMethod(method_);
@@ -203,6 +208,11 @@ void TrialWorld::Place(sim::MujocoObject* object, const ik::Vec3& p_WO,
     mju_copy3(moved.pos, m->body_pos + 3 * b);
     mju_copy4(moved.quat, m->body_quat + 4 * b);
     moved_.push_back(moved);
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->geom_bodyid[g] != b) continue;
+      muted_.push_back({g, m->geom_contype[g], m->geom_conaffinity[g]});
+      m->geom_contype[g] = m->geom_conaffinity[g] = 0;
+    }
   }
   const ik::Vec3 p_WP = sim::ToVec3(d->xpos + 3 * parent);
   const ik::Quat R_WP = sim::ToQuat(d->xquat + 4 * parent);

@@ -356,7 +356,13 @@ double WristLimitExcessRad(const ArmOutputRig& rig, const Quat& R_FH,
 }
 
 double ShoulderLimitExcessRad(const ArmOutputRig& rig, const Quat& R_PU) {
-  return HingeLimitExcessRad(rig.shoulder, R_PU, 0);
+  HingeSplitCandidate c[2];
+  if (!ClosedFormHingeSplits(rig.shoulder, R_PU, 0, c)) return std::nan("");
+  // the principal split (middle hinge within ±90°); its twin is not counted
+  const HingeSplitCandidate& principal =
+      std::abs(c[0].split.first_rad) <= std::abs(c[1].split.first_rad) ? c[0]
+                                                                       : c[1];
+  return principal.excess_rad + principal.residual_rad;
 }
 
 double OutputTwistDeg(const ArmOutputRig& rig, const ArmPose& pose,

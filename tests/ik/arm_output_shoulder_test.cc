@@ -65,7 +65,7 @@ TEST(ArmOutputShoulder, ExcessIsZeroWithinTheLimitsAndGrowsBeyond) {
   const ArmOutputRig out = BuildArmOutputRig(s.w.rig, s.w.sk, Arm::kRight);
   ASSERT_TRUE(out.shoulder.ok);
   for (double a0 : {-55.0, 0.0, 90.0, 170.0}) {
-    for (double a1 : {-25.0, 40.0, 170.0}) {
+    for (double a1 : {-25.0, 40.0, 85.0}) {
       for (double a2 : {-85.0, 0.0, 85.0}) {
         EXPECT_LT(
             ShoulderLimitExcessRad(out, s.At(a0 * kDeg, a1 * kDeg, a2 * kDeg)),
@@ -79,6 +79,21 @@ TEST(ArmOutputShoulder, ExcessIsZeroWithinTheLimitsAndGrowsBeyond) {
       ShoulderLimitExcessRad(out, s.At(30 * kDeg, 40 * kDeg, 110 * kDeg));
   EXPECT_GT(beyond, 1 * kDeg);
   EXPECT_LE(beyond, 20 * kDeg + 1e-9);
+}
+
+TEST(ArmOutputShoulder, OnlyThePrincipalSplitCounts) {
+  ShoulderRig s;
+  const ArmOutputRig out = BuildArmOutputRig(s.w.rig, s.w.sk, Arm::kRight);
+  ASSERT_TRUE(out.shoulder.ok);
+  // abducted past 90° within every limit: its principal split (170°, 30°,
+  // 150°) is 60° past the rotation limit, so the pose counts as beyond
+  const double twin_only =
+      ShoulderLimitExcessRad(out, s.At(-10 * kDeg, 150 * kDeg, -30 * kDeg));
+  EXPECT_NEAR(twin_only, 60 * kDeg, 1e-6);
+  // the same limits, but the principal split within them: 0
+  EXPECT_LT(
+      ShoulderLimitExcessRad(out, s.At(-10 * kDeg, 30 * kDeg, -30 * kDeg)),
+      1e-7);
 }
 
 TEST(ArmExcessDeg, AddsTheShoulderWeighedAboveTheWrist) {

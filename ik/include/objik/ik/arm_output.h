@@ -152,9 +152,15 @@ double WristLimitExcessRad(const ArmOutputRig& rig, const Quat& R_FH,
                            double near_twist_rad);
 
 // How far [rad] R_PU, the upper arm's rotation relative to its parent,
-// lies beyond the shoulder's hinge limits (rig.shoulder), as
-// WristLimitExcessRad; 0 when the hinges take it exactly within their
-// limits. NaN when rig.shoulder.ok is false.
+// lies beyond the shoulder's hinge limits (rig.shoulder) with its
+// principal closed-form split, the one whose middle hinge is within ±90°.
+// The twin split (middle hinge past 90°, first and third turned half
+// round) is not counted: the host fits hinges nearest their current
+// angles, so an arm coming from rest reaches a twin-only pose by flipping
+// its first and third hinges through their range on the way (a jump a
+// simulated arm cannot follow), or by passing the gimbal lock at 90°.
+// 0 when the principal split is exact within the limits. NaN when
+// rig.shoulder.ok is false.
 double ShoulderLimitExcessRad(const ArmOutputRig& rig, const Quat& R_PU);
 
 // The hand twist [deg] the twist bones share for this pose: with
