@@ -23,6 +23,7 @@
 #include "objik/exp/experiment.h"
 #include "objik/ik/arm_output.h"
 #include "objik/ik/framework.h"
+#include "objik/ik/grasp_choice.h"
 #include "objik/ik/skeleton.h"
 #include "objik/sim/world.h"
 
@@ -61,6 +62,9 @@ class TrialRandom {
  private:
   std::uint64_t state_;
 };
+
+// The shortest rotation taking unit vector a to unit vector b.
+ik::Quat RotationBetween(const ik::Vec3& a, const ik::Vec3& b);
 
 // A rotation of `angle_deg` about a random axis, with angle_deg uniform in
 // [0, max_deg].
@@ -226,6 +230,20 @@ void StepFor(TrialWorld* tw, double seconds, ResultSink* sink,
 ik::Quat PresentObject(const TrialWorld& tw, const PrimitiveRef& ref,
                        ik::Arm arm, const ik::Vec3& p_WP, double yaw_deg,
                        double tilt_deg, TrialRandom* random);
+
+// The grip choice (ik::GripChoiceJob, as the framework runs it at the
+// start of a GRAB) of `arm` on `ref` with its object at (p_WO, R_WO) and
+// the body at (axes, p_WS; R_W_parent: the upper arm's parent bone).
+ik::GripChoiceJob GripChoiceFor(const TrialWorld& tw, const PrimitiveRef& ref,
+                                ik::Arm arm, const ik::Vec3& p_WO,
+                                const ik::Quat& R_WO, const ik::BodyAxes& axes,
+                                const ik::Vec3& p_WS,
+                                const ik::Quat& R_W_parent);
+// True when, from the rest pose, the grip choice reaches an allowed grip
+// on `ref` placed with its primitive at p_WP (object turned by R_WO) with
+// the arm's joints within their limits.
+bool GripFitsFromRest(const TrialWorld& tw, const PrimitiveRef& ref,
+                      ik::Arm arm, const ik::Vec3& p_WP, const ik::Quat& R_WO);
 
 // The IK method of --method. Throws std::invalid_argument naming the
 // option otherwise.

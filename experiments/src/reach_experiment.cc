@@ -43,7 +43,7 @@ constexpr double kTorsoClear_m = 0.15;
 constexpr double kYawDeg = 30, kTiltDeg = 20;
 // A placement within reach is redrawn (position and orientation) until the
 // grip choice finds an allowed grip the arm's joints take from the rest
-// pose (Presentable), at most kPresentDraws times; the trial keeps its
+// pose (GripFitsFromRest), at most kPresentDraws times; the trial keeps its
 // last draw when none does.
 constexpr int kPresentDraws = 32;
 // A wrist target within arm length minus this is reachable [m].
@@ -59,7 +59,7 @@ struct TrialSetup {
   ik::Vec3 p_WP{0.0};  // where the primitive is placed
   ik::Quat R_WO{1, 0, 0, 0};
   int draws = 1;             // placements drawn for it
-  bool presentable = false;  // the last draw passed Presentable
+  bool presentable = false;  // the last draw passed GripFitsFromRest
 };
 
 // One trial's outcome.
@@ -109,56 +109,15 @@ void DrawPlacement(const TrialWorld& tw, TrialRandom* random,
       PresentObject(tw, ref, arm, setup.p_WP, kYawDeg, kTiltDeg, random);
 }
 
-// The grip choice (GripChoiceJob, as the framework runs it at the start of
-// a GRAB) for the trial's primitive with its object at (p_WO, R_WO) and
-// the body at (axes, p_WS, R_W_parent).
-ik::GripChoiceJob ChoiceJob(const TrialWorld& tw, const TrialSetup& setup,
-                            const ik::Vec3& p_WO, const ik::Quat& R_WO,
-                            const ik::BodyAxes& axes, const ik::Vec3& p_WS,
-                            const ik::Quat& R_W_parent) {
-  const ik::ArmOutputRig& rig = tw.rig(setup.arm);
-  const ik::ArmRig& a = rig.bones.rig;
-  ik::GripChoiceJob job;
-  job.grasp.primitive = setup.ref.object->Primitives()[setup.ref.index];
-  job.grasp.p_WO = p_WO;
-  job.grasp.R_WO = R_WO;
-  job.grasp.arm = setup.arm;
-  job.grasp.axes = axes;
-  job.grasp.p_WS = p_WS;
-  job.grasp.upper_len = a.upper_len;
-  job.grasp.hand_len = a.hand_len;
-  job.grasp.hand_thickness = a.hand_thickness;
-  job.arm.arm = setup.arm;
-  job.arm.axes = axes;
-  job.arm.p_WS = p_WS;
-  job.arm.rig = a;
-  if (rig.use_wrist_hinges) job.output = &rig;
-  job.R_W_parent = R_W_parent;
-  return job;
-}
-
-// True when, from the rest pose, the grip choice reaches an allowed grip
-// on the placed primitive with the arm's joints within their limits.
-bool Presentable(const TrialWorld& tw, const TrialSetup& setup) {
-  const ik::Vec3& p_OP = setup.ref.object->Primitives()[setup.ref.index].p_OP;
-  const ik::GripChoiceResult chosen =
-      ChoiceJob(tw, setup, setup.p_WP - setup.R_WO * p_OP, setup.R_WO,
-                tw.skeleton().axes_rest, tw.rest_shoulder(setup.arm),
-                tw.rest_parent_rotation(setup.arm))
-          .Run();
-  return chosen.status == ik::IkStatus::kOk && chosen.ik.reached &&
-         chosen.excess_deg == 0;
-}
-
 // Draws a trial's placement: one draw when `far`, else redrawn until
-// Presentable (at most kPresentDraws draws).
+// GripFitsFromRest (at most kPresentDraws draws).
 TrialSetup DrawSetup(const TrialWorld& tw, const PrimitiveRef& ref, ik::Arm arm,
                      bool far, TrialRandom* random) {
   TrialSetup setup{ref, arm, far};
   for (setup.draws = 1;; ++setup.draws) {
     DrawPlacement(tw, random, &setup);
     if (far) return setup;
-    setup.presentable = Presentable(tw, setup);
+    setup.presentable = GripFitsFromRest(tw, ref, arm, setup.p_WP, setup.R_WO);
     if (setup.presentable || setup.draws == kPresentDraws) return setup;
   }
 }
@@ -209,10 +168,10 @@ double TimeSolve(TrialWorld* tw, int id, ik::Arm arm, ik::IkMethod method) {
 double TimeChoice(TrialWorld* tw, const TrialSetup& setup) {
   const ik::ArmBones& bones = tw->skeleton().arms[ik::ArmIndex(setup.arm)];
   sim::MujocoCharacter& ch = tw->character();
-  const ik::GripChoiceJob job = ChoiceJob(
-      *tw, setup, setup.ref.object->Position(), setup.ref.object->Rotation(),
-      ik::CurrentBodyAxes(tw->skeleton(), ch), tw->Shoulder(setup.arm),
-      ch.BoneRotation(ch.Parent(bones.upper_arm)));
+  const ik::GripChoiceJob job = GripChoiceFor(
+      *tw, setup.ref, setup.arm, setup.ref.object->Position(),
+      setup.ref.object->Rotation(), ik::CurrentBodyAxes(tw->skeleton(), ch),
+      tw->Shoulder(setup.arm), ch.BoneRotation(ch.Parent(bones.upper_arm)));
   ik::GripChoiceResult result;
   const double ns = MedianRunNs(job, &result);
   return result.tried > 0 ? ns : std::nan("");  // refused

@@ -71,6 +71,44 @@ ik::Quat PresentObject(const TrialWorld& tw, const PrimitiveRef& ref,
                         glm::angleAxis(yaw, axes.up) * scene.R_WO);
 }
 
+ik::GripChoiceJob GripChoiceFor(const TrialWorld& tw, const PrimitiveRef& ref,
+                                ik::Arm arm, const ik::Vec3& p_WO,
+                                const ik::Quat& R_WO, const ik::BodyAxes& axes,
+                                const ik::Vec3& p_WS,
+                                const ik::Quat& R_W_parent) {
+  const ik::ArmOutputRig& rig = tw.rig(arm);
+  const ik::ArmRig& a = rig.bones.rig;
+  ik::GripChoiceJob job;
+  job.grasp.primitive = ref.object->Primitives()[ref.index];
+  job.grasp.p_WO = p_WO;
+  job.grasp.R_WO = R_WO;
+  job.grasp.arm = arm;
+  job.grasp.axes = axes;
+  job.grasp.p_WS = p_WS;
+  job.grasp.upper_len = a.upper_len;
+  job.grasp.hand_len = a.hand_len;
+  job.grasp.hand_thickness = a.hand_thickness;
+  job.arm.arm = arm;
+  job.arm.axes = axes;
+  job.arm.p_WS = p_WS;
+  job.arm.rig = a;
+  if (rig.use_wrist_hinges) job.output = &rig;
+  job.R_W_parent = R_W_parent;
+  return job;
+}
+
+bool GripFitsFromRest(const TrialWorld& tw, const PrimitiveRef& ref,
+                      ik::Arm arm, const ik::Vec3& p_WP, const ik::Quat& R_WO) {
+  const ik::Vec3& p_OP = ref.object->Primitives()[ref.index].p_OP;
+  const ik::GripChoiceResult chosen =
+      GripChoiceFor(tw, ref, arm, p_WP - R_WO * p_OP, R_WO,
+                    tw.skeleton().axes_rest, tw.rest_shoulder(arm),
+                    tw.rest_parent_rotation(arm))
+          .Run();
+  return chosen.status == ik::IkStatus::kOk && chosen.ik.reached &&
+         chosen.excess_deg == 0;
+}
+
 ik::IkMethod ParseIkMethod(const std::string& method) {
   if (method == "analytic") return ik::IkMethod::kAnalytic;
   if (method == "ccd") return ik::IkMethod::kCcd;

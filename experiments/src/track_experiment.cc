@@ -1,10 +1,12 @@
 // `objik run track` (issue 5 §3, CONTRACT.md "track"): a pinned object is
 // driven kinematically (its pose set before every step) on a line at
 // 0.1 / 0.5 / 1.0 / 1.5 m/s (back and forth, constant speed with smooth
-// half-cosine reversals; the object turns about the up axis as it passes
-// the shoulder, so it is presented to the hand alike), on a circle (a turning
-// wheel, the object turning with it) and on a pendulum; the hand GRABs it while
-// it moves, then HOLDs it for kHold_s. The tracking error is |palm − contact|
+// half-cosine reversals; the object turns as the direction from the
+// shoulder to it turns, so it is presented to the hand alike), on a circle
+// (a turning wheel, the object turning with it) and on a pendulum; the hand
+// GRABs it while it moves, then HOLDs it for kHold_s. A line is redrawn
+// until the arm can grip the object from rest all along it
+// (GrippableAlong). The tracking error is |palm − contact|
 // during the HOLD, one sample per step; the lag is LagSeconds of the object's
 // and the palm's velocities along the motion's main direction. Trials cycle
 // through the kinds (right arm, then left arm), each with a seeded centre
@@ -30,6 +32,12 @@ constexpr double kPendulumAmplitudeDeg = 25;
 constexpr double kGravity = 9.81;
 constexpr double kMaxLag_s = 0.3;  // lag search window
 constexpr int kSeriesEvery = 5;
+// A line is redrawn (centre and direction) until the arm can grip the
+// object from rest at kLineChecks + 1 points along it, at most kLineDraws
+// times: the lines then measure tracking, not where the joint limits cut
+// a line off.
+constexpr int kLineChecks = 8;
+constexpr int kLineDraws = 32;
 // The lag is measured only when the object's velocity spans this much of
 // its speed during the HOLD.
 constexpr double kMinVelocitySpan = 0.5;  // every 5th step into the series CSV
@@ -84,13 +92,12 @@ void LineProfile(double t, double v, double* x, double* xdot) {
   }
 }
 
-// The azimuth of p about m.up as seen from m.shoulder [rad] (+ = left
-// of the forward direction turned toward the right, as about up).
-double AzimuthAbout(const Motion& m, const ik::Vec3& p) {
-  const ik::Vec3 d = p - m.shoulder;
-  const ik::Vec3 e1 = glm::normalize(m.dir - glm::dot(m.dir, m.up) * m.up);
-  const ik::Vec3 e2 = glm::cross(m.up, e1);
-  return std::atan2(glm::dot(d, e2), glm::dot(d, e1));
+// A line's object rotation at p: turned from R0 as the direction from the
+// shoulder turns from the centre's to p's (presented to the hand alike).
+ik::Quat PresentedAlong(const Motion& m, const ik::Vec3& p) {
+  return glm::normalize(RotationBetween(glm::normalize(m.centre - m.shoulder),
+                                        glm::normalize(p - m.shoulder)) *
+                        m.R0);
 }
 
 // The primitive's pose and velocity at time t.
@@ -102,9 +109,7 @@ void MotionAt(const Motion& m, double t, ik::Vec3* p, ik::Quat* R,
       LineProfile(t, m.speed_mps, &x, &xdot);
       *p = m.centre + x * m.dir;
       *v = xdot * m.dir;
-      *R = glm::angleAxis(AzimuthAbout(m, *p) - AzimuthAbout(m, m.centre),
-                          m.up) *
-           m.R0;
+      *R = PresentedAlong(m, *p);
       return;
     }
     case Kind::kCircle: {
@@ -157,6 +162,29 @@ Motion DrawMotion(const TrialWorld& tw, const PrimitiveRef& ref, int k,
   m.R0 = PresentObject(tw, ref, arm, m.centre, 0, 0, &fixed);
   m.shoulder = tw.rest_shoulder(arm);
   return m;
+}
+
+// True when a line's every kLineChecks-th point (ends included) lets the
+// arm grip the object from rest (GripFitsFromRest); other motions: true.
+bool GrippableAlong(const TrialWorld& tw, const PrimitiveRef& ref,
+                    const Motion& m, ik::Arm arm) {
+  if (m.kind != Kind::kLine) return true;
+  for (int i = 0; i <= kLineChecks; ++i) {
+    const double x = kLineHalf_m * (2.0 * i / kLineChecks - 1);
+    const ik::Vec3 p = m.centre + x * m.dir;
+    if (!GripFitsFromRest(tw, ref, arm, p, PresentedAlong(m, p))) return false;
+  }
+  return true;
+}
+
+// DrawMotion, a line redrawn until GrippableAlong (at most kLineDraws
+// draws; the last is kept). *draws = the draws made.
+Motion DrawGrippableMotion(const TrialWorld& tw, const PrimitiveRef& ref, int k,
+                           ik::Arm arm, TrialRandom* random, int* draws) {
+  for (*draws = 1;; ++*draws) {
+    const Motion m = DrawMotion(tw, ref, k, arm, random);
+    if (*draws == kLineDraws || GrippableAlong(tw, ref, m, arm)) return m;
+  }
 }
 
 // One trial's figures.
@@ -235,14 +263,15 @@ class TrackExperiment final : public Experiment {
     const PrimitiveRef ref = TrackPrimitive(tw.world());
     CsvTable* table =
         sink->AddTable({"trial", "motion", "speed_mps", "arm", "grabbed",
-                        "err_mm_rms", "err_mm_max", "lag_ms"});
+                        "err_mm_rms", "err_mm_max", "lag_ms", "draws"});
     CsvTable* series = sink->AddTable({"trial", "t", "err_mm"}, "series");
     TrialRandom random(static_cast<std::uint64_t>(config.seed));
     std::vector<bool> grabbed;
     std::vector<double> all, at_1mps, lags;
     for (int k = 0; k < config.trials; ++k) {
       const ik::Arm arm = (k / 6) % 2 == 0 ? ik::Arm::kRight : ik::Arm::kLeft;
-      const Motion m = DrawMotion(tw, ref, k, arm, &random);
+      int draws = 0;
+      const Motion m = DrawGrippableMotion(tw, ref, k, arm, &random, &draws);
       const TrackOutcome o = RunTrack(&tw, ref, m, arm, k, series, sink);
       grabbed.push_back(o.grabbed);
       all.insert(all.end(), o.err_mm.begin(), o.err_mm.end());
@@ -250,9 +279,10 @@ class TrackExperiment final : public Experiment {
         at_1mps.insert(at_1mps.end(), o.err_mm.begin(), o.err_mm.end());
       }
       if (std::isfinite(o.lag_s)) lags.push_back(o.lag_s);
-      table->AddRow(
-          {k, m.Name(), m.speed_mps, arm == ik::Arm::kLeft ? "left" : "right",
-           o.grabbed ? 1 : 0, Rms(o.err_mm), Max(o.err_mm), 1e3 * o.lag_s});
+      table->AddRow({k, m.Name(), m.speed_mps,
+                     arm == ik::Arm::kLeft ? "left" : "right",
+                     o.grabbed ? 1 : 0, Rms(o.err_mm), Max(o.err_mm),
+                     1e3 * o.lag_s, draws});
       sink->ReportProgress(k + 1, config.trials);
     }
     sink->SetConfig("object", ref.object->Name());

@@ -19,13 +19,27 @@ TEST(TrackExperiment, ASmokeRunReportsEveryContractMetric) {
   const Summary summary = RunSmall("track", 3, 1, out);
   for (const char* key :
        {"grab_success_fraction", "track_err_mm_rms", "track_err_mm_max",
-        "track_err_mm_rms_at_1mps", "lag_ms", "step_us_p50",
-        "physics_us_p50", "ik_us_p50"}) {
+        "track_err_mm_rms_at_1mps", "lag_ms", "step_us_p50", "physics_us_p50",
+        "ik_us_p50"}) {
     ASSERT_NE(summary.metrics.Find(key), nullptr) << key;
     EXPECT_TRUE(std::isfinite(*summary.metrics.Find(key))) << key;
   }
   EXPECT_EQ(*summary.metrics.Find("grab_success_fraction"), 1);
   EXPECT_TRUE(std::filesystem::exists(out + "/track_series.csv"));
+}
+
+// The lines are drawn where the arm can grip the ball all along them, and
+// the ball turns with its direction from the shoulder: a kinematic HOLD
+// then follows the 0.1, 0.5 and 1 m/s lines exactly (before, the 0.5 and
+// 1 m/s lines ran where the wrist could not follow: 24.9 and 4.87 mm).
+TEST(TrackExperiment, FollowsGrippableLinesExactlyInKinematicMode) {
+  const Summary summary = RunSmall("track", 3, 1, FreshDir("track_exact"));
+  for (const char* key :
+       {"track_err_mm_rms_line_100mmps", "track_err_mm_rms_line_500mmps",
+        "track_err_mm_rms_line_1000mmps"}) {
+    ASSERT_NE(summary.metrics.Find(key), nullptr) << key;
+    EXPECT_LT(*summary.metrics.Find(key), 1e-3) << key;
+  }
 }
 
 TEST(TrackExperiment, ABadScenePathFailsWithOneLineNamingIt) {
