@@ -118,6 +118,28 @@ TEST(ReachExperiment, DrawsEveryTrialWithinReachAsOneTheArmCanGrip) {
   EXPECT_EQ(*summary.metrics.Find("unpresentable"), 0);
 }
 
+// A rig built differently from the project's humanoid (see the file's
+// comment): ball-joint shoulders and wrists, a T-pose at rest, facing +y,
+// three fingers. The kinematic reach is exact on it too.
+TEST(ReachExperiment, ReachesExactlyOnARigBuiltDifferently) {
+  RunConfig config;
+  config.experiment = "reach";
+  config.scene = testing::Source("scenes/rigs/ball_joint_humanoid.xml");
+  config.seed = 1;
+  config.trials = 12;
+  config.out_dir = FreshDir("reach_ball_rig");
+  ResultSink sink("reach", nullptr, false);
+  ExperimentRegistry::BuiltIn().Find("reach")->Run(config, &sink);
+  const Summary summary =
+      WriteRunOutputs(config, sink, "test", OBJIK_SOURCE_DIR);
+  EXPECT_EQ(summary.config.Find("arm_warning"), nullptr);
+  EXPECT_EQ(*summary.metrics.Find("grabbed_fraction"), 1);
+  EXPECT_EQ(*summary.metrics.Find("unpresentable"), 0);
+  EXPECT_LT(*summary.metrics.Find("palm_err_mm_p95"), 1e-3);
+  EXPECT_LT(*summary.metrics.Find("axis_err_deg_p95"), 1e-3);
+  EXPECT_EQ(*summary.metrics.Find("unreachable_fingers_open_fraction"), 1);
+}
+
 // MuJoCo's sample humanoid (libmujoco-samples): 2-DOF shoulders, no wrist.
 constexpr char kSampleHumanoid[] =
     "/usr/share/mujoco/model/humanoid/humanoid.xml";
