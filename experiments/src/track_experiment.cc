@@ -53,8 +53,8 @@ struct Motion {
   ik::Vec3 normal{0, 0, 1};  // circle / pendulum rotation axis
   ik::Vec3 up{0, 0, 1};
   ik::Quat R0{1, 0, 0, 0};  // object rotation at phase 0
-  ik::Vec3 shoulder{0.0};   // line: the object turns about `up` as it
-                            // passes this point (presented alike)
+  ik::Vec3 shoulder{0.0};   // line: the object turns as its direction
+                            // from this point turns (PresentedAlong)
   std::string Name() const;
 };
 
