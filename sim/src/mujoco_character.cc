@@ -138,6 +138,16 @@ void MujocoCharacter::ResetAnimationPose() {
     bone.joints.Copy(m, m->qpos0, animation_.data());
 }
 
+void MujocoCharacter::Reset() {
+  const mjModel* m = scene_->model();
+  for (Bone& bone : bones_) bone.override_weight = 0;
+  animation_.assign(m->qpos0, m->qpos0 + m->nq);
+  override_ = animation_;
+  target_ = animation_;
+  const mjData* d = scene_->data();
+  previous_target_.assign(d->qpos, d->qpos + m->nq);
+}
+
 void MujocoCharacter::ComposeTarget() {
   const mjModel* m = scene_->model();
   for (const Bone& bone : bones_) {

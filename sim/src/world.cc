@@ -100,6 +100,7 @@ MujocoObject* World::ObjectOfBody(int body) const {
 
 void World::Reset() {
   scene_.Reset();
+  for (auto& character : characters_) character->Reset();
   for (auto& player : players_) player->StopAll(0);
 }
 

@@ -273,5 +273,32 @@ TEST_F(MujocoTest, KinematicOverridesFadeBackToTheAnimation) {
   EXPECT_LT(RotationAngle(LocalRotation(character, 1), rest), 1e-9);
 }
 
+// After a reset the character starts from its reset pose: the first
+// dynamic step does not drive the joints back to the pose the IK sent
+// before (each trial of an experiment resets the world).
+TEST_F(MujocoTest, AResetForgetsTheOverrides) {
+  Scene& scene = Load(kChain);
+  MujocoCharacter character(&scene, "root");
+  character.SetMode(DriveMode::kDynamic);
+  Stepper stepper(&scene);
+  stepper.AddCharacter(&character);
+  const ik::Quat pose = glm::angleAxis(0.7, ik::Vec3(0, 0, 1));
+  stepper.SetIkUpdate([&](double) {
+    character.SetBone(1, {}, pose, ik::BoneFlag::kArm, ik::Arm::kRight);
+  });
+  while (stepper.time() < 0.3) stepper.Step();
+  scene.Reset();
+  character.Reset();
+  stepper.SetIkUpdate(nullptr);
+  const mjModel* m = scene.model();
+  for (int i = 0; i < m->nq; ++i) {
+    EXPECT_EQ(character.target_pose()[i], m->qpos0[i]) << "qpos " << i;
+  }
+  const ik::Vec3 tip = character.BonePosition(3);
+  stepper.Step();
+  // held at rest by the drive (gravity's sag within one step only)
+  EXPECT_LT(glm::length(character.BonePosition(3) - tip), 1e-4);
+}
+
 }  // namespace
 }  // namespace objik::sim

@@ -76,6 +76,11 @@ class MujocoCharacter final : public ik::Character {
   // are used. ResetAnimationPose() sets them to the model's qpos0.
   std::vector<double>* animation_pose() { return &animation_; }
   void ResetAnimationPose();
+  // Forgets the IK overrides and the pose the joints were driven to, as
+  // after construction: animation, overrides and target at the model's
+  // qpos0 (World::Reset calls it after resetting the simulation, so the
+  // first step does not drive the joints back to the last trial's pose).
+  void Reset();
   // The pose the joints are driven to: the animation with the IK overrides.
   const std::vector<double>& target_pose() const { return target_; }
 
