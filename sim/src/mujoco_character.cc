@@ -35,10 +35,7 @@ MujocoCharacter::MujocoCharacter(Scene* scene, const std::string& root_body)
     bones_.push_back(std::move(bone));
   }
   for (Bone& bone : bones_) bone.length = BodyBoneLength(m, bone.body);
-  animation_.assign(m->qpos0, m->qpos0 + m->nq);
-  override_ = animation_;
-  target_ = animation_;
-  previous_target_.assign(scene->data()->qpos, scene->data()->qpos + m->nq);
+  Reset();
   scratch_.assign(m->nv, 0.0);
   torque_.assign(m->nv, 0.0);
   controls_ = JointControls(m, bones_.front().body, bones_.back().body);
