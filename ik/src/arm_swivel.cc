@@ -19,14 +19,19 @@ constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kExactRad = 1e-7;
 // The search: samples this far apart [deg]; the boundary between a sample
 // the joints take and one they do not is bisected this often (5° / 2^6 =
-// 0.08°); from a hint, the boundary is looked for within this much of it
-// [deg] and bisected this often (1° / 2^4 = 0.06°). The end kept is the
-// one the joints take, so the bisection only decides how near the rule's
-// swivel the elbow comes, not how exact the hand is.
+// 0.08°). The end kept is the one the joints take, so the bisection only
+// decides how near the rule's swivel the elbow comes, not how exact the
+// hand is.
 constexpr double kSampleStepDeg = 5;
 constexpr int kBisections = 6;
-constexpr double kHintBracketDeg = 1;
+// From a hint: the boundary is looked for within this much of it [deg]
+// first, then within kHintReachDeg, that bracket bisected this often
+// (15/16° / 2^4 = 0.06°).
+constexpr double kHintBracketDeg = 1.0 / 16;
+constexpr double kHintReachDeg = 1;
 constexpr int kHintBisections = 4;
+// The hint's last step is continued up to this much [deg].
+constexpr double kMaxGuessStepDeg = 1;
 // A degree beyond the shoulder's limits counts as this many beyond the
 // wrist's: clamped there the whole arm, and the wrist with it, leaves its
 // target, while clamped at the wrist only the hand turns.
@@ -67,7 +72,7 @@ class Solver {
   int solves() const { return solves_; }
 
  private:
-  static constexpr int kKept = 4;
+  static constexpr int kKept = 8;
   struct Probe {
     bool used = false;
     bool rule = false;  // solved at the rule's swivel (deg NaN)
@@ -138,23 +143,47 @@ double Search(Solver* solver, double rule_deg) {
   return Bisect(solver, outside, inside, kBisections);
 }
 
-// From the last solve's boundary `hint`: the boundary within
-// kHintBracketDeg of it (bisected), NaN when it is not bracketed there.
-double FromHint(Solver* solver, double hint, double rule_deg) {
-  if (hint == rule_deg) return std::nan("");
-  const double toward = rule_deg > hint ? 1 : -1;
-  if (solver->Takes(hint)) {
-    // the boundary moved toward the rule's swivel, less than the bracket
-    const double step = std::min(kHintBracketDeg, std::abs(rule_deg - hint));
-    const double outside = hint + toward * step;
-    if (solver->Takes(outside)) return std::nan("");
-    return Bisect(solver, outside, hint, kHintBisections);
+// Toward the swivel `to` from `from` by `step` [deg], not past `to` nor
+// out of the swivel's range.
+double StepToward(double from, double to, double step) {
+  const double s =
+      to > from ? std::min(from + step, to) : std::max(from - step, to);
+  return std::clamp(s, kMinSwivelDeg, kMaxSwivelDeg);
+}
+
+// Where the boundary is looked for from the hint: the hint moved by its
+// last step (up to kMaxGuessStepDeg), not past the rule's swivel.
+double Guess(double hint, double step, double rule_deg) {
+  if (std::isnan(step)) return hint;
+  const double guess =
+      std::clamp(hint + std::clamp(step, -kMaxGuessStepDeg, kMaxGuessStepDeg),
+                 kMinSwivelDeg, kMaxSwivelDeg);
+  return (guess - rule_deg) * (hint - rule_deg) > 0 ? guess : hint;
+}
+
+// The boundary next to `guess` (where the hint's last step continued puts
+// it), on the rule's side when the joints take the guess, else on the
+// other: within kHintBracketDeg of it (two solves), else within
+// kHintReachDeg (bisected to kHintBracketDeg); returns the inside end, NaN
+// when it is not that near.
+double FromHint(Solver* solver, double guess, double rule_deg) {
+  if (guess == rule_deg) return std::nan("");
+  const bool takes = solver->Takes(guess);
+  const double away =
+      takes ? rule_deg : (rule_deg > guess ? -HUGE_VAL : HUGE_VAL);
+  double from = guess;
+  double to = StepToward(guess, away, kHintBracketDeg);
+  if (to == from) return std::nan("");  // at the range's end
+  int times = 0;
+  if (solver->Takes(to) == takes) {
+    from = to;
+    to = StepToward(guess, away, kHintReachDeg);
+    if (to == from || solver->Takes(to) == takes) return std::nan("");
+    times = kHintBisections;
   }
-  // it moved away
-  const double inside =
-      std::clamp(hint - toward * kHintBracketDeg, kMinSwivelDeg, kMaxSwivelDeg);
-  if (!solver->Takes(inside)) return std::nan("");
-  return Bisect(solver, hint, inside, kHintBisections);
+  // the bracket [from, to] holds the boundary: bisected, its inside end
+  return takes ? Bisect(solver, to, from, times)
+               : Bisect(solver, from, to, times);
 }
 
 }  // namespace
@@ -206,7 +235,11 @@ ArmSwivelResult ArmSwivelJob::Run() const {
   const bool hinted = hint_deg >= kMinSwivelDeg && hint_deg <= kMaxSwivelDeg;
   double chosen = rule_deg;
   if (!solver.Takes(std::nan(""))) {
-    chosen = hinted ? FromHint(&solver, hint_deg, rule_deg) : std::nan("");
+    chosen = std::nan("");
+    if (hinted) {
+      chosen =
+          FromHint(&solver, Guess(hint_deg, hint_step_deg, rule_deg), rule_deg);
+    }
     if (std::isnan(chosen))
       chosen = search ? Search(&solver, rule_deg) : rule_deg;
   }

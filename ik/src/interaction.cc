@@ -212,6 +212,18 @@ bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s) {
   return true;
 }
 
+SwivelOptions SwivelHint(const ArmSolver& s) {
+  SwivelOptions options;
+  options.hint_deg = s.swivel_hint_deg;
+  options.hint_step_deg = s.swivel_step_deg;
+  return options;
+}
+
+void KeepSwivel(double swivel_deg, ArmSolver* s) {
+  s->swivel_step_deg = swivel_deg - s->swivel_hint_deg;  // NaN for a new one
+  s->swivel_hint_deg = swivel_deg;
+}
+
 ArmIkResult SolveArm(const Context& ctx, const Interaction& in,
                      const Sensed& st, const ArmSolver& s, const Vec3& p_WT,
                      const Vec3& long_W, const Vec3& back_W,
@@ -228,6 +240,7 @@ ArmIkResult SolveArm(const Context& ctx, const Interaction& in,
   if (s.rig->use_wrist_hinges) swivel.output = s.rig;
   swivel.R_W_parent = st.R_W_parent;
   swivel.hint_deg = options.hint_deg;
+  swivel.hint_step_deg = options.hint_step_deg;
   swivel.max_step_deg = options.max_step_deg;
   swivel.search = options.search;
   const ArmSwivelResult r = swivel.Run();
@@ -318,6 +331,7 @@ bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
   if (start) {
     s->grip_variant = -1;  // a new GRAB chooses its grip anew
     s->swivel_hint_deg = std::nan("");
+    s->swivel_step_deg = std::nan("");
     s->swivel_misses = 0;
   }
   if (!SolveGrasp(*in, st, s)) {
@@ -329,16 +343,14 @@ bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
   if (s->grasp.pose == GripPoseType::kButton) AimFingertip(ctx, *in, st, s);
   GlueGrasp(st, s);
   const GraspResult& g = s->grasp;
-  SwivelOptions again;
-  again.hint_deg = s->swivel_hint_deg;
-  const ArmIkResult fin =
-      SolveArm(ctx, *in, st, *s, g.p_WT, g.hand_long_W, g.hand_back_W, again);
+  const ArmIkResult fin = SolveArm(ctx, *in, st, *s, g.p_WT, g.hand_long_W,
+                                   g.hand_back_W, SwivelHint(*s));
   if (fin.status != IkStatus::kOk) {
     in->last_error = "arm IK refused its input";
     return false;
   }
   s->reached = fin.reached;
-  s->swivel_hint_deg = fin.swivel_deg;
+  KeepSwivel(fin.swivel_deg, s);
   const Character& c = *in->ch->character;
   const ArmOutputRig& rig = *s->rig;
   if (start) {
@@ -407,8 +419,7 @@ void StepHold(const Context& ctx, Interaction* in, ArmSolver* s,
     const ArmRig& a = s->rig->bones.rig;
     const Vec3 p_WT = WristTarget(a, p_WC, long_W, back_W);
     // where nothing fitted, the swivels are searched every few solves only
-    SwivelOptions held;
-    held.hint_deg = s->swivel_hint_deg;
+    SwivelOptions held = SwivelHint(*s);
     held.max_step_deg = kHeldSwivelStepDeg;
     held.search = s->swivel_misses % kMissedSearchEvery == 0;
     double excess_deg = 0;
@@ -421,7 +432,7 @@ void StepHold(const Context& ctx, Interaction* in, ArmSolver* s,
                         &R);
       CopyGroups(*s->rig, R, kGroupArm | kGroupTwist | kGroupHand, &s->sent);
       s->reached = ik.reached;
-      s->swivel_hint_deg = ik.swivel_deg;
+      KeepSwivel(ik.swivel_deg, s);
       s->snap = st;
       ++in->recomputes;
     } else {

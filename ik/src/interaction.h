@@ -49,6 +49,8 @@ struct ArmSolver {
   const ArmOutputRig* rig = nullptr;
   double swivel_hint_deg = std::nan("");  // the last target's swivel
                                           // (ArmSwivelJob::hint_deg)
+  double swivel_step_deg = std::nan("");  // and its change on that solve
+                                          // (ArmSwivelJob::hint_step_deg)
   int swivel_misses = 0;       // HOLD solves in a row where no swivel fitted
   GraspResult grasp;           // latest, world
   Glue glue;                   // contact frame in the object frame
@@ -115,14 +117,21 @@ bool Sense(const Interaction& in, const ArmSolver& s, Sensed* out,
 // s->grip_variant < 0 the grip is chosen first (GripChoiceJob) and kept.
 bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s);
 // How SolveArm moves an analytic swivel (ArmSwivelJob): `hint_deg` the same
-// target's last swivel (NaN for a new target), `max_step_deg` the bound on
+// target's last swivel (NaN for a new target) and `hint_step_deg` its
+// change on that solve (SwivelHint), `max_step_deg` the bound on
 // a return to the rule's swivel from it (< 0: none), `search` false to try
 // only the rule's swivel and the hint's bracket.
 struct SwivelOptions {
   double hint_deg = std::nan("");
+  double hint_step_deg = std::nan("");
   double max_step_deg = -1;
   bool search = true;
 };
+// The options of a re-solve of the target s solved last (its swivel and
+// that swivel's step as the hint).
+SwivelOptions SwivelHint(const ArmSolver& s);
+// Keeps `swivel_deg`, the swivel of a solve, as the next solve's hint.
+void KeepSwivel(double swivel_deg, ArmSolver* s);
 // Solves the arm for a wrist target with the given hand axes; analytic
 // solves move the swivel to where the joints take the pose (ArmSwivelJob),
 // its ArmExcessDeg in *excess_deg when given (0 for the other methods).

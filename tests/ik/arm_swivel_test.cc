@@ -135,6 +135,51 @@ TEST(ArmSwivelJob, FromAHintTheNearbyBoundaryInFewerSolves) {
   EXPECT_GE(fewer, 0.9 * tried);
 }
 
+// The boundary next to `inside` (the wrist takes the hand there, not at
+// `outside`), bisected to 1e-9°.
+double ExactBoundary(const ArmSwivelJob& job, double inside, double outside) {
+  while (std::abs(outside - inside) > 1e-9) {
+    const double mid = 0.5 * (inside + outside);
+    (ExcessAt(job, mid) == 0 ? inside : outside) = mid;
+  }
+  return inside;
+}
+
+TEST(ArmSwivelJob, AHintsStepContinuedFindsAMovingBoundaryInThreeSolves) {
+  constexpr double kBracketDeg = 1.0 / 16;
+  int tried = 0;
+  for (const ArmSwivelJob& job : RandomJobs(300)) {
+    const ArmSwivelResult first = job.Run();
+    if (first.solves == 1 || first.excess_deg > 0) continue;
+    const double toward = first.rule_swivel_deg > first.ik.swivel_deg ? 1 : -1;
+    const double outside = first.ik.swivel_deg + toward * 5.0 / 64;
+    const double boundary = ExactBoundary(
+        job, first.ik.swivel_deg,
+        toward * std::min(toward * outside, toward * first.rule_swivel_deg));
+    // the last solve's boundary 0.3° back, continued: half a bracket short
+    for (double step : {0.3, -0.3}) {
+      ArmSwivelJob held = job;
+      held.hint_step_deg = step * toward;
+      held.hint_deg = boundary - toward * (step + 0.5 * kBracketDeg);
+      if (held.hint_deg < kMinDeg || held.hint_deg > kMaxDeg) continue;
+      const ArmSwivelResult r = held.Run();
+      EXPECT_EQ(r.excess_deg, 0);
+      EXPECT_NEAR(r.ik.swivel_deg, boundary, kBracketDeg);
+      EXPECT_LE(r.solves, 3);
+      // a step that misleads: the same boundary, with more solves
+      held.hint_step_deg = -held.hint_step_deg;
+      const ArmSwivelResult misled = held.Run();
+      EXPECT_EQ(misled.excess_deg, 0);
+      if (std::abs(held.hint_deg - boundary) < 0.9) {
+        EXPECT_NEAR(misled.ik.swivel_deg, boundary, kBracketDeg);
+        EXPECT_GT(misled.solves, 3);
+      }
+      ++tried;
+    }
+  }
+  EXPECT_GT(tried, 10);
+}
+
 TEST(ArmSwivelJob, AHintFarFromTheBoundaryMovesTowardTheSearchsSwivel) {
   int tried = 0;
   for (const ArmSwivelJob& job : RandomJobs(300)) {

@@ -61,9 +61,10 @@ struct ArmSwivelResult {
 // within [25°, 100°] to the nearest one at which they do (sampled every 5°,
 // the boundary bisected to 0.08°); where they take it nowhere, the swivel
 // stays ψ0. With `hint_deg` (the last solve's swivel for the same
-// target), a boundary within 1° of the hint is taken instead (bisected to
-// 0.06°: the same swivel while the boundary moves less than that per
-// solve, for a third of the solves); with `max_step_deg` too, a return to
+// target) and `hint_step_deg` (how far that solve moved it), a boundary
+// near the hint moved on by that step is taken instead: within 1/16° of it
+// (three solves, for most solves of a target moving steadily), else within
+// 1° (bisected to 0.06°); with `max_step_deg` too, a return to
 // ψ0 moves from the hint by at most that per solve (a held elbow does not
 // jump where the fitting stretch it followed vanishes). The swivel does
 // not move the wrist, so the wrist target is met as before. Nothing is
@@ -76,7 +77,8 @@ struct ArmSwivelJob {
   WristRanges ranges;                    // used without the wrist's
   Quat R_W_parent{1, 0, 0, 0};           // the upper arm's parent bone, world
   double hint_deg = std::nan("");
-  double max_step_deg = -1;  // < 0: no bound
+  double hint_step_deg = std::nan("");  // NaN: none
+  double max_step_deg = -1;             // < 0: no bound
   // false: only the rule's swivel and the hint's bracket are tried (a held
   // target where nothing fitted on the last solves; ψ0 when neither fits)
   bool search = true;
