@@ -97,7 +97,8 @@ void ObservationWindow::Clear() {
 }
 
 const Observation& ObservationWindow::operator[](int i) const {
-  return buffer_[(head_ + i) % capacity()];
+  const int at = head_ + i;  // i < capacity: at most one wrap
+  return buffer_[at < capacity() ? at : at - capacity()];
 }
 
 Vec3 BallisticPath::PositionAt(double t) const {

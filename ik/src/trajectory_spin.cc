@@ -14,23 +14,26 @@ constexpr int kSpinIterations = 3;
 // Step of the rigid model when the ballistic model is continuous [s].
 constexpr double kContinuousSpinStep = 0.001;
 
-// Whether observation i takes part in the spin fit.
-bool UsesSpin(const ObservationWindow& window, const FitOptions& options,
-              int i) {
-  if (!window[i].has_orientation) return false;
-  return options.spin_window_s <= 0 ||
-         window[i].t >= window.newest().t - options.spin_window_s - 1e-9;
+// The first observation within the spin fit's time window (the window's
+// times do not decrease, so the rest are within it too); those with an
+// orientation take part in the fit.
+int FirstSpinIndex(const ObservationWindow& window, const FitOptions& options) {
+  if (options.spin_window_s <= 0) return 0;
+  const double from = window.newest().t - options.spin_window_s - 1e-9;
+  int first = window.size();
+  while (first > 0 && window[first - 1].t >= from) --first;
+  return first;
 }
 
 // First estimate: the unwrapped total rotation over the window's span,
 // the sum of the successive relative rotations, divided by the span.
-bool InitialRate(const ObservationWindow& window, const FitOptions& options,
-                 Vec3* w_W, int* last) {
+bool InitialRate(const ObservationWindow& window, int from, Vec3* w_W,
+                 int* last) {
   Vec3 sum(0.0);
   int first = -1;
   int prev = -1;
-  for (int i = 0; i < window.size(); ++i) {
-    if (!UsesSpin(window, options, i)) continue;
+  for (int i = from; i < window.size(); ++i) {
+    if (!window[i].has_orientation) continue;
     if (prev >= 0) {
       sum += RotationVector(window[i].q_WO * glm::conjugate(window[prev].q_WO));
     } else {
@@ -47,10 +50,11 @@ bool InitialRate(const ObservationWindow& window, const FitOptions& options,
 }
 
 // Weighted mean time of the observations in the spin fit [s].
-double MeanTime(const ObservationWindow& window, const FitOptions& options) {
+double MeanTime(const ObservationWindow& window, const FitOptions& options,
+                int from) {
   double sum_w = 0, sum_wt = 0;
-  for (int i = 0; i < window.size(); ++i) {
-    if (!UsesSpin(window, options, i)) continue;
+  for (int i = from; i < window.size(); ++i) {
+    if (!window[i].has_orientation) continue;
     const double w = options.use_weights ? window[i].weight : 1.0;
     sum_w += w;
     sum_wt += w * window[i].t;
@@ -61,12 +65,12 @@ double MeanTime(const ObservationWindow& window, const FitOptions& options) {
 // One Gauss-Newton step: residual rotations r_i of the observations against
 // the current path, r_i ≈ θ + δw τ_i, solved by 2x2 least squares.
 void RefineSpin(const ObservationWindow& window, const FitOptions& options,
-                SpinPath* spin) {
+                int from, SpinPath* spin) {
   Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
   Eigen::Matrix<double, 2, 3> rhs = Eigen::Matrix<double, 2, 3>::Zero();
-  for (int i = 0; i < window.size(); ++i) {
+  for (int i = from; i < window.size(); ++i) {
     const Observation& o = window[i];
-    if (!UsesSpin(window, options, i)) continue;
+    if (!o.has_orientation) continue;
     const double w = options.use_weights ? o.weight : 1.0;
     const double tau = o.t - spin->t0;
     const Vec3 r =
@@ -96,7 +100,8 @@ bool FitSpin(const ObservationWindow& window, const FitOptions& options,
              SpinPath* spin) {
   Vec3 w_W(0.0);
   int last = -1;
-  if (!InitialRate(window, options, &w_W, &last)) return false;
+  const int from = FirstSpinIndex(window, options);
+  if (!InitialRate(window, from, &w_W, &last)) return false;
   // anchor at the newest observation's time, as the position fit; the fit
   // itself is constant-ω (the window lies before t0)
   spin->t0 = window.newest().t;
@@ -104,7 +109,9 @@ bool FitSpin(const ObservationWindow& window, const FitOptions& options,
   spin->inertia = RigidInertia{};
   spin->q0_WO =
       ExpRotation((spin->t0 - window[last].t) * w_W) * window[last].q_WO;
-  for (int k = 0; k < kSpinIterations; ++k) RefineSpin(window, options, spin);
+  for (int k = 0; k < kSpinIterations; ++k) {
+    RefineSpin(window, options, from, spin);
+  }
   // a constant-ω fit is the velocity state of the window's mean time + ½ dt
   // (each interval's rotation is made by the states at its steps' ends): the
   // rigid model starts there, so ω changing along the window is a
@@ -112,7 +119,7 @@ bool FitSpin(const ObservationWindow& window, const FitOptions& options,
   const double dt = options.model.dt > 0 ? options.model.dt : 0.0;
   if (options.inertia.valid()) {
     const double t_rate =
-        std::min(spin->t0, MeanTime(window, options) + 0.5 * dt);
+        std::min(spin->t0, MeanTime(window, options, from) + 0.5 * dt);
     spin->q0_WO = spin->RotationAt(t_rate);
     spin->t0 = t_rate;
   }
