@@ -152,79 +152,116 @@ void CatchTrials::PredictionError(const Catcher& catcher, double t_release,
 
 CatchTrialResult CatchTrials::RunNext(
     const std::function<void(sim::Stepper*)>& step) {
+  Begin();
+  while (Advance(step)) {
+  }
+  return End();
+}
+
+void CatchTrials::Begin() {
   // a fresh world, framework and catcher for every throw
   for (const auto& object : world_->objects()) object->IKStopCarrying();
   world_->Reset();
   framework_ = std::make_unique<ik::Framework>();
   framework_->SetIkMethod(method_);
   CatcherOptions options = options_;
-  CatchTrialResult r;
-  r.thrown = thrower_.Next();
-  options.observer.seed = seed_ * 100003 + r.thrown.index;
+  result_ = CatchTrialResult();
+  result_.thrown = thrower_.Next();
+  options.observer.seed = seed_ * 100003 + result_.thrown.index;
   catcher_ = std::make_unique<Catcher>(world_, framework_.get(), options);
-  sim::Stepper& stepper = world_->stepper();
-  Judge judge;
-  judge.dt = world_->scene().timestep();
-  double t_release = 0;
-  stepper.SetIkUpdate([&](double dt) {
-    const double t = stepper.time();
-    catcher_->BeforeIk(t);
-    framework_->Update(dt);
-    catcher_->AfterIk(t);
-    const CatchPhase phase = catcher_->phase();
-    if (phase == CatchPhase::kReaching || phase == CatchPhase::kClosed) {
-      const ik::InteractionInfo info = framework_->Info(catcher_->proxy_id());
-      judge.palm_prev = judge.palm;
-      if (!info.contacts.empty()) judge.palm = info.contacts[0].p_W_palm;
-    }
-    if (std::isnan(judge.t_touch) &&
-        (phase == CatchPhase::kReaching || phase == CatchPhase::kClosed ||
-         phase == CatchPhase::kWatching)) {
-      const int touched = TouchingCharacterBody(*world_, r.thrown.body);
-      if (touched >= 0) {
-        judge.t_touch = t;
-        r.touched = world_->scene().BodyName(touched);
-      }
-    }
-    if (phase == CatchPhase::kClosed) {
-      judge.t_closed = t;
-      Close(&judge, t_release, &r);
-    }
-    if (catcher_->phase() == CatchPhase::kHolding && t > judge.t_caught) {
-      Hold(&judge, &r);
-    }
-  });
-  while (stepper.time() < kSettle_s - 1e-9) step(&stepper);
-  // the throw
-  r.object = thrower_.object_name(r.thrown.object);
-  t_release = thrower_.Launch(r.thrown);
-  const ik::BallisticPath truth = thrower_.PathOf(r.thrown, t_release);
-  const double t_target = t_release + r.thrown.flight_s;
-  r.speed_mps = glm::length(truth.VelocityAt(t_target));
-  sim::MujocoObject* object = world_->ObjectOfBody(r.thrown.body);
-  catcher_->BeginThrow(object, t_release);
-  catcher_->BeforeIk(t_release);
-  const double t_end = t_release + options.give_up_s;
-  for (int n = 0;; ++n) {
-    const double t = stepper.time();
-    if (n % kPathEverySteps == 0 && !object->carried() &&
-        t <= t_target + kMissTail_s) {
-      const ik::Vec3 p = object->Position();
-      r.path.push_back({t, p.x, p.y, p.z});
-    }
-    const CatchPhase phase = catcher_->phase();
-    if (phase == CatchPhase::kRefused || t > t_end + kHold_s) break;
-    if (phase == CatchPhase::kHolding &&
-        (t >= judge.t_caught + kHold_s || judge.hold_failed)) {
-      break;
-    }
-    if ((phase == CatchPhase::kMissed || phase == CatchPhase::kWatching) &&
-        t > t_target + kMissTail_s) {
-      break;
-    }
-    step(&stepper);
+  judge_ = std::make_unique<Judge>();
+  judge_->dt = world_->scene().timestep();
+  t_release_ = 0;
+  flight_steps_ = 0;
+  world_->stepper().SetIkUpdate([this](double dt) { OnIk(dt); });
+  stage_ = Stage::kSettling;
+}
+
+void CatchTrials::OnIk(double dt) {
+  Judge& judge = *judge_;
+  CatchTrialResult& r = result_;
+  const double t = world_->stepper().time();
+  catcher_->BeforeIk(t);
+  framework_->Update(dt);
+  catcher_->AfterIk(t);
+  const CatchPhase phase = catcher_->phase();
+  if (phase == CatchPhase::kReaching || phase == CatchPhase::kClosed) {
+    const ik::InteractionInfo info = framework_->Info(catcher_->proxy_id());
+    judge.palm_prev = judge.palm;
+    if (!info.contacts.empty()) judge.palm = info.contacts[0].p_W_palm;
   }
-  // the record
+  if (std::isnan(judge.t_touch) &&
+      (phase == CatchPhase::kReaching || phase == CatchPhase::kClosed ||
+       phase == CatchPhase::kWatching)) {
+    const int touched = TouchingCharacterBody(*world_, r.thrown.body);
+    if (touched >= 0) {
+      judge.t_touch = t;
+      r.touched = world_->scene().BodyName(touched);
+    }
+  }
+  if (phase == CatchPhase::kClosed) {
+    judge.t_closed = t;
+    Close(&judge, t_release_, &r);
+  }
+  if (catcher_->phase() == CatchPhase::kHolding && t > judge.t_caught) {
+    Hold(&judge, &r);
+  }
+}
+
+void CatchTrials::Launch() {
+  CatchTrialResult& r = result_;
+  r.object = thrower_.object_name(r.thrown.object);
+  t_release_ = thrower_.Launch(r.thrown);
+  const ik::BallisticPath truth = thrower_.PathOf(r.thrown, t_release_);
+  t_target_ = t_release_ + r.thrown.flight_s;
+  r.speed_mps = glm::length(truth.VelocityAt(t_target_));
+  catcher_->BeginThrow(world_->ObjectOfBody(r.thrown.body), t_release_);
+  catcher_->BeforeIk(t_release_);
+  t_end_ = t_release_ + options_.give_up_s;
+}
+
+bool CatchTrials::Over(double t) const {
+  const CatchPhase phase = catcher_->phase();
+  if (phase == CatchPhase::kRefused || t > t_end_ + kHold_s) return true;
+  if (phase == CatchPhase::kHolding &&
+      (t >= judge_->t_caught + kHold_s || judge_->hold_failed)) {
+    return true;
+  }
+  return (phase == CatchPhase::kMissed || phase == CatchPhase::kWatching) &&
+         t > t_target_ + kMissTail_s;
+}
+
+bool CatchTrials::Advance(const std::function<void(sim::Stepper*)>& step) {
+  sim::Stepper& stepper = world_->stepper();
+  if (stage_ == Stage::kIdle || stage_ == Stage::kOver) return false;
+  if (stage_ == Stage::kSettling) {
+    if (stepper.time() < kSettle_s - 1e-9) {
+      step(&stepper);
+      return true;
+    }
+    Launch();
+    stage_ = Stage::kFlying;
+  }
+  const double t = stepper.time();
+  const sim::MujocoObject* object = world_->ObjectOfBody(result_.thrown.body);
+  if (flight_steps_++ % kPathEverySteps == 0 && !object->carried() &&
+      t <= t_target_ + kMissTail_s) {
+    const ik::Vec3 p = object->Position();
+    result_.path.push_back({t, p.x, p.y, p.z});
+  }
+  if (Over(t)) {
+    stage_ = Stage::kOver;
+    return false;
+  }
+  step(&stepper);
+  return true;
+}
+
+CatchTrialResult CatchTrials::End() {
+  if (stage_ == Stage::kIdle) return {};
+  sim::Stepper& stepper = world_->stepper();
+  CatchTrialResult& r = result_;
+  const Judge& judge = *judge_;
   r.end_phase = CatchPhaseName(catcher_->phase());
   r.attempted = catcher_->attempted();
   r.aborted = catcher_->aborted();
@@ -238,18 +275,19 @@ CatchTrialResult CatchTrials::RunNext(
   }
   if (r.attempted) {
     const ik::InterceptPlan& plan = catcher_->plan();
-    r.reaction_ms = 1e3 * (catcher_->commit_time() - t_release);
-    r.catch_after_s = plan.schedule.t_catch - t_release;
+    r.reaction_ms = 1e3 * (catcher_->commit_time() - t_release_);
+    r.catch_after_s = plan.schedule.t_catch - t_release_;
     r.grab_s = plan.grab_s;
     r.arm = plan.arm;
     r.primitive = plan.primitive;
     r.margin_mm = 1e3 * plan.margin_m;
     r.approach_cos = plan.approach_cos;
   }
-  PredictionError(*catcher_, t_release, &r);
+  if (stage_ != Stage::kSettling) PredictionError(*catcher_, t_release_, &r);
   catcher_->EndThrow();
   stepper.SetIkUpdate(nullptr);
-  return r;
+  stage_ = Stage::kIdle;
+  return std::move(result_);
 }
 
 }  // namespace objik::exp

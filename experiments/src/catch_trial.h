@@ -90,10 +90,30 @@ class CatchTrials {
   // sink->Step, which records the timing).
   CatchTrialResult RunNext(const std::function<void(sim::Stepper*)>& step);
 
+  // RunNext in pieces, for a viewer that steps the world itself: Begin()
+  // resets the world and draws the next throw; each Advance() makes one
+  // step through `step` (the settling rest first, then the flight, launched
+  // on the first Advance after it) and returns false, without stepping,
+  // once the throw is over; End() returns its record. RunNext is Begin(),
+  // Advance() until false, End().
+  void Begin();
+  bool Advance(const std::function<void(sim::Stepper*)>& step);
+  CatchTrialResult End();
+  // Between Begin() and End().
+  bool running() const { return stage_ != Stage::kIdle; }
+  // The catcher of the running throw (nullptr before the first Begin()).
+  const Catcher* catcher() const { return catcher_.get(); }
+
   sim::Thrower& thrower() { return thrower_; }
 
  private:
   struct Judge;
+  enum class Stage { kIdle, kSettling, kFlying, kOver };
+  void Launch();
+  // Whether the flight is over at time t (the catcher refused, held, or
+  // missed and the object flew past).
+  bool Over(double t) const;
+  void OnIk(double dt);
   void Close(Judge* judge, double t_release, CatchTrialResult* r);
   void Hold(Judge* judge, CatchTrialResult* r);
   // prediction_err_mm_p95_at_300ms of one throw (catch point or target).
@@ -107,6 +127,14 @@ class CatchTrials {
   std::unique_ptr<ik::Framework> framework_;
   std::unique_ptr<Catcher> catcher_;
   uint64_t seed_;
+  // the running throw
+  Stage stage_ = Stage::kIdle;
+  CatchTrialResult result_;
+  std::unique_ptr<Judge> judge_;
+  double t_release_ = 0;
+  double t_target_ = 0;
+  double t_end_ = 0;
+  int flight_steps_ = 0;
 };
 
 }  // namespace objik::exp

@@ -160,6 +160,8 @@ class Catcher {
   const std::vector<ik::Observation>& observations() const { return log_; }
   // The fit options the catcher uses for this throw's object.
   const ik::FitOptions& fit_options() const { return fit_options_; }
+  // The latest fit of the observations (not ok() before enough arrived).
+  const ik::TrajectoryFit& fit() const { return fit_; }
 
  private:
   void Decide(double t);

@@ -39,6 +39,11 @@ void AddView(CLI::App& app, ViewArgs* args) {
   view->add_option("--record", args->record, "write all frames (MP4, ffmpeg)");
   view->add_option("--script", args->script, "timed interaction commands");
   view->add_option("--clip", args->clip, "animation clip to play ('' = none)");
+  view->add_flag("--catch", args->catch_throws,
+                 "throw objects at the character (T; headless: one at the "
+                 "start) and draw the catcher's prediction; dynamic unless "
+                 "--mode");
+  view->add_option("--seed", args->seed, "--catch: the throws' seed");
 }
 
 void AddIdentify(CLI::App& app, IdentifyArgs* args) {
@@ -104,7 +109,10 @@ int RunCli(int argc, const char* const* argv, std::ostream& out,
     return kExitUsageError;
   }
   try {
-    if (app.got_subcommand("view")) return RunView(view, out, err);
+    if (app.got_subcommand("view")) {
+      view.mode_given = app.get_subcommand("view")->count("--mode") > 0;
+      return RunView(view, out, err);
+    }
     if (app.got_subcommand("identify")) return RunIdentify(identify, out, err);
     if (app.got_subcommand("run")) {
       run.mode_given = app.get_subcommand("run")->count("--mode") > 0;

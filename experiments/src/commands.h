@@ -21,6 +21,11 @@ struct ViewArgs {
   std::string record;
   std::string script;
   std::string clip = "idle";
+  bool mode_given = false;  // --mode was on the command line
+  // --catch: seeded throws at the character, one per T key (headless: one
+  // at the start), the catcher's prediction drawn; dynamic unless --mode
+  bool catch_throws = false;
+  int seed = 1;  // the throws' seed
 };
 int RunView(const ViewArgs& args, std::ostream& out, std::ostream& err);
 

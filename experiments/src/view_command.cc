@@ -3,8 +3,11 @@
 
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 
+#include "catch_decorations.h"
+#include "catch_trial.h"
 #include "commands.h"
 #include "grasp_decorations.h"
 #include "objik/exp/cli.h"
@@ -130,13 +133,80 @@ void PlayClip(sim::World* world, const std::string& clip) {
   }
 }
 
+// The viewer's catch mode: seeded throws (CatchTrials), one per key press,
+// the catcher's view of each drawn (AddCatchDecorations) and its outcome
+// printed.
+class CatchView {
+ public:
+  CatchView(sim::World* world, uint64_t seed, std::ostream& err)
+      : world_(world),
+        trials_(world, sim::ThrowOptions{}, seed, CatcherOptions{},
+                ik::IkMethod::kAnalytic),
+        err_(err) {}
+
+  // Starts the next throw (ending a running one).
+  void Throw() {
+    if (trials_.running()) Report(trials_.End());
+    trials_.Begin();
+  }
+  void Step() {
+    if (!trials_.running()) {
+      world_->stepper().Step();
+    } else if (!trials_.Advance([](sim::Stepper* s) { s->Step(); })) {
+      Report(trials_.End());
+    }
+  }
+  void Reset() {
+    if (trials_.running()) trials_.End();
+    world_->Reset();
+  }
+  void Decorate(sim::Decorations* decor) const {
+    if (trials_.running() && trials_.catcher() != nullptr) {
+      AddCatchDecorations(*trials_.catcher(), world_->stepper().time(), decor);
+    }
+  }
+
+ private:
+  void Report(const CatchTrialResult& r) {
+    err_ << "objik view: throw " << r.thrown.index << " (" << r.object << ", "
+         << (r.thrown.catchable ? "catchable" : "not catchable") << "): "
+         << (r.held        ? "caught and held"
+             : r.attempted ? "missed (" + r.end_phase + ")"
+                           : "not attempted")
+         << "\n";
+  }
+
+  sim::World* world_;
+  CatchTrials trials_;
+  std::ostream& err_;
+};
+
+constexpr const char* kCatchKeyHelp = "T";
+constexpr const char* kCatchKeyActions = "throw the next object";
+
+// Sets the hooks of the catch mode.
+void UseCatchView(CatchView* view, sim::ViewerHooks* hooks) {
+  hooks->step = [view] { view->Step(); };
+  hooks->reset = [view] { view->Reset(); };
+  hooks->key = [view](int key, int, int) {
+    if (key != GLFW_KEY_T) return false;
+    view->Throw();
+    return true;
+  };
+  hooks->decorate = [view](sim::Decorations* decor) { view->Decorate(decor); };
+  hooks->help_keys = kCatchKeyHelp;
+  hooks->help_actions = kCatchKeyActions;
+}
+
 }  // namespace
 
 int RunView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
   sim::WorldOptions options;
   options.character = args.character;
-  options.mode = args.mode == "dynamic" ? sim::DriveMode::kDynamic
-                                        : sim::DriveMode::kKinematic;
+  const bool dynamic =
+      args.mode == "dynamic" || (args.catch_throws && !args.mode_given);
+  options.mode =
+      dynamic ? sim::DriveMode::kDynamic : sim::DriveMode::kKinematic;
   options.clip_dir = ClipDirFor(args.scene);
   std::unique_ptr<sim::World> world = sim::World::Load(args.scene, options);
   // the script (or none: the keys start interactions)
@@ -192,6 +262,20 @@ int RunView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
   hooks.decorate = [&world, &skeletons](sim::Decorations* decor) {
     AddGraspDecorations(*world, skeletons, decor);
   };
+  std::unique_ptr<CatchView> catch_view;
+  if (args.catch_throws) {
+    try {
+      catch_view = std::make_unique<CatchView>(
+          world.get(), static_cast<uint64_t>(args.seed), err);
+    } catch (const sim::SceneError& e) {
+      err << "objik view: --catch needs the thrown objects (free bodies "
+             "ball, bottle, book and card, as in scenes/catch.xml): "
+          << e.what() << "\n";
+      return kExitRuntimeError;
+    }
+    UseCatchView(catch_view.get(), &hooks);
+    if (args.headless) catch_view->Throw();
+  }
   const int code = sim::RunViewer(world->scene(), viewer, hooks);
   if (code == 0 && !args.screenshot.empty()) {
     out << "wrote " << args.screenshot << "\n";

@@ -4,9 +4,11 @@
 
 #include <cmath>
 #include <filesystem>
+#include <glm/geometric.hpp>
 #include <sstream>
 #include <string>
 
+#include "../../experiments/src/catch_decorations.h"
 #include "../../experiments/src/catch_trial.h"
 #include "objik/exp/experiment.h"
 #include "objik/exp/results_io.h"
@@ -58,6 +60,84 @@ TEST(CatchTrials, CatchesAndHoldsABallInDynamicMode) {
   const CatchTrialResult miss = trials.RunNext(step);
   EXPECT_FALSE(miss.thrown.catchable);
   EXPECT_FALSE(miss.attempted);  // no false attempt
+}
+
+// A throw run in pieces (Begin, Advance, End: the viewer's way) is the
+// throw RunNext runs: the same record, step for step.
+TEST(CatchTrials, AThrowInPiecesIsTheThrowRunNextRuns) {
+  std::unique_ptr<sim::World> whole = DynamicCatchWorld();
+  std::unique_ptr<sim::World> pieces = DynamicCatchWorld();
+  CatchTrials a(whole.get(), sim::ThrowOptions{}, 1, CatcherOptions{},
+                ik::IkMethod::kAnalytic);
+  CatchTrials b(pieces.get(), sim::ThrowOptions{}, 1, CatcherOptions{},
+                ik::IkMethod::kAnalytic);
+  int steps = 0;
+  const auto step = [&steps](sim::Stepper* s) {
+    s->Step();
+    ++steps;
+  };
+  const CatchTrialResult r = a.RunNext(step);
+  const int whole_steps = steps;
+  steps = 0;
+  EXPECT_FALSE(b.running());
+  b.Begin();
+  EXPECT_TRUE(b.running());
+  while (b.Advance(step)) {
+  }
+  EXPECT_FALSE(b.Advance(step));  // over: no more steps
+  const CatchTrialResult p = b.End();
+  EXPECT_FALSE(b.running());
+  EXPECT_EQ(steps, whole_steps);
+  EXPECT_EQ(p.object, r.object);
+  EXPECT_EQ(p.held, r.held);
+  EXPECT_EQ(p.palm_err_mm, r.palm_err_mm);
+  EXPECT_EQ(p.rel_speed_mps, r.rel_speed_mps);
+  EXPECT_EQ(p.reaction_ms, r.reaction_ms);
+  EXPECT_EQ(p.path.size(), r.path.size());
+  EXPECT_EQ(p.end_phase, r.end_phase);
+}
+
+// What the viewer draws of a throw: the catcher's observations, its
+// prediction along the flight (exact with ground truth: the drawn path
+// is where the object then is), the catch and ready points once it goes.
+TEST(CatchDecorations, DrawTheObservationsThePredictionAndThePlan) {
+  std::unique_ptr<sim::World> world = DynamicCatchWorld();
+  CatchTrials trials(world.get(), sim::ThrowOptions{}, 1, CatcherOptions{},
+                     ik::IkMethod::kAnalytic);
+  const auto step = [](sim::Stepper* s) { s->Step(); };
+  trials.Begin();
+  sim::Decorations before;
+  AddCatchDecorations(*trials.catcher(), 0, &before);
+  EXPECT_TRUE(before.spheres.empty());  // nothing seen yet
+  EXPECT_TRUE(before.segments.empty());
+  // to 0.1 s after the release (the settling rest is 0.1 s)
+  const sim::Stepper& stepper = world->stepper();
+  while (stepper.time() < 0.2 && trials.Advance(step)) {
+  }
+  const double t = stepper.time();
+  sim::Decorations now;
+  AddCatchDecorations(*trials.catcher(), t, &now);
+  ASSERT_TRUE(trials.catcher()->fit().ok());
+  EXPECT_EQ(now.spheres.size(), static_cast<size_t>(kDrawnObservations));
+  ASSERT_EQ(now.segments.size(),
+            static_cast<size_t>(kDrawnPrediction_s / kDrawnPredictionStep_s));
+  const ik::Vec3 drawn = now.segments[5].to;  // 0.12 s ahead
+  const sim::MujocoObject* ball =
+      world->ObjectOfBody(world->scene().BodyId("ball"));
+  while (stepper.time() < t + 6 * kDrawnPredictionStep_s - 1e-9) {
+    ASSERT_TRUE(trials.Advance(step));
+  }
+  EXPECT_LT(glm::length(ball->Position() - drawn), 1e-6);
+  while (!trials.catcher()->attempted() && trials.Advance(step)) {
+  }
+  sim::Decorations going;
+  AddCatchDecorations(*trials.catcher(), stepper.time(), &going);
+  ASSERT_GE(going.spheres.size(), 2u);
+  EXPECT_EQ(going.spheres[going.spheres.size() - 2].label, "catch");
+  EXPECT_EQ(going.spheres.back().label, "ready");
+  EXPECT_EQ(going.spheres[going.spheres.size() - 2].p_W,
+            trials.catcher()->plan().p_WC_catch);
+  trials.End();
 }
 
 // Higher is better for the success figures and the diagnostic fractions.

@@ -149,5 +149,25 @@ TEST(Cli, HeadlessScreenshotWorksWithoutDisplay) {
   EXPECT_GT(fs::file_size(png), 10000u);
 }
 
+// issue 6 §5: the viewer's catch mode throws (headless: one at the start)
+// and draws it; a scene without the thrown objects is refused with what it
+// lacks. (What the mode draws: CatchDecorations; its throws: CatchTrials.)
+TEST(Cli, ViewCatchThrowsAndRefusesASceneWithoutThrownObjects) {
+  const fs::path png =
+      fs::temp_directory_path() / "objik_cli_test" / "catch.png";
+  fs::create_directories(png.parent_path());
+  fs::remove(png);
+  Result r = Objik({"view", Source("scenes/catch.xml"), "--catch", "--headless",
+                    "--frames", "20", "--width", "160", "--height", "90",
+                    "--screenshot", png.string()});
+  ASSERT_EQ(r.code, kExitOk) << r.err;
+  EXPECT_TRUE(fs::exists(png));
+  Result bad =
+      Objik({"view", Source("scenes/table.xml"), "--catch", "--headless"});
+  EXPECT_EQ(bad.code, kExitRuntimeError);
+  EXPECT_NE(bad.err.find("--catch needs the thrown objects"), std::string::npos)
+      << bad.err;
+}
+
 }  // namespace
 }  // namespace objik::exp
