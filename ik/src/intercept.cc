@@ -248,9 +248,14 @@ InterceptPlan InterceptJob::Run() const {
   bool have_best = false;
   const double first = t_now + options.min_grab_s;  // the shortest GRAB
   const double last = t_now + options.horizon_s;
+  // every candidate predicts from one table of the tumbling rotation
+  TrajectoryFit tabulated = *fit;
+  if (tabulated.has_spin) tabulated.spin.Tabulate(last + options.step_s);
+  InterceptJob job = *this;
+  job.fit = &tabulated;
   for (int arm = 0; arm < arm_count; ++arm) {
     for (double t = first; t <= last + 1e-9; t += options.step_s) {
-      const InterceptPlan p = Evaluate(arm, t);
+      const InterceptPlan p = job.Evaluate(arm, t);
       const bool better = !have_best || (p.ok() && !best.ok()) ||
                           (p.ok() == best.ok() && Score(p) > Score(best));
       if (better) {

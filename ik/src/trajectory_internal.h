@@ -9,6 +9,10 @@ namespace objik::ik::internal {
 // Unit quaternion of a rotation vector r (axis × angle [rad]).
 Quat ExpRotation(const Vec3& r);
 
+// One step of the torque-free rigid rotation in the principal frame I, as
+// MuJoCo's Euler step: ω += dt I⁻¹ (−ω × Iω), then q ← q ⊗ exp(½ ω dt).
+void RigidStep(const Vec3& inertia_I, double dt, Quat* q_WI, Vec3* w_I);
+
 // Fits a constant world angular velocity to the orientations in `window`
 // (anchored at the newest observation's time). False when fewer than two
 // observations carry an orientation. Successive orientations must differ by

@@ -96,6 +96,11 @@ Quat ExpRotation(const Vec3& r) {
   return Quat(std::cos(0.5 * angle), s * r.x, s * r.y, s * r.z);
 }
 
+void RigidStep(const Vec3& inertia_I, double dt, Quat* q_WI, Vec3* w_I) {
+  *w_I -= dt * glm::cross(*w_I, inertia_I * *w_I) / inertia_I;
+  *q_WI = glm::normalize(*q_WI * ExpRotation(dt * *w_I));
+}
+
 bool FitSpin(const ObservationWindow& window, const FitOptions& options,
              SpinPath* spin) {
   Vec3 w_W(0.0);
@@ -146,17 +151,37 @@ void SpinPath::StateAt(double t, Quat* q_WO, Vec3* w_W_at_t) const {
   // torque-free rotation in the principal frame I, as MuJoCo's Euler step:
   // ω += dt I⁻¹ (−ω × Iω), then q ← q ⊗ exp(½ ω dt)
   const Vec3& inertia_I = inertia.principal;
-  Quat q_WI = q0_WO * inertia.q_OI;
-  Vec3 w_I = glm::conjugate(q_WI) * w_W;
   const int steps = static_cast<int>(std::floor(tau / dt + 1e-9));
-  for (int k = 0; k < steps; ++k) {
-    w_I -= dt * glm::cross(w_I, inertia_I * w_I) / inertia_I;
-    q_WI = glm::normalize(q_WI * internal::ExpRotation(dt * w_I));
+  // from the last tabulated step at or before `steps` (else from t0)
+  const int from = std::min(steps, static_cast<int>(table_q_WI_.size()) - 1);
+  Quat q_WI = from >= 0 ? table_q_WI_[from] : q0_WO * inertia.q_OI;
+  Vec3 w_I = from >= 0 ? table_w_I_[from] : glm::conjugate(q_WI) * w_W;
+  for (int k = std::max(from, 0); k < steps; ++k) {
+    internal::RigidStep(inertia_I, dt, &q_WI, &w_I);
   }
   // the remainder of a step at the current ω
   q_WI = q_WI * internal::ExpRotation((tau - steps * dt) * w_I);
   *q_WO = q_WI * glm::conjugate(inertia.q_OI);
   *w_W_at_t = q_WI * w_I;
+}
+
+void SpinPath::Tabulate(double t_end) {
+  table_q_WI_.clear();
+  table_w_I_.clear();
+  if (!inertia.valid() || !(dt > 0) || !(t_end > t0)) return;
+  const int steps = static_cast<int>(std::floor((t_end - t0) / dt + 1e-9));
+  const Vec3& inertia_I = inertia.principal;
+  Quat q_WI = q0_WO * inertia.q_OI;
+  Vec3 w_I = glm::conjugate(q_WI) * w_W;
+  table_q_WI_.reserve(steps + 1);
+  table_w_I_.reserve(steps + 1);
+  table_q_WI_.push_back(q_WI);
+  table_w_I_.push_back(w_I);
+  for (int k = 0; k < steps; ++k) {
+    internal::RigidStep(inertia_I, dt, &q_WI, &w_I);
+    table_q_WI_.push_back(q_WI);
+    table_w_I_.push_back(w_I);
+  }
 }
 
 Quat SpinPath::RotationAt(double t) const {

@@ -172,5 +172,30 @@ TEST(Fit, SpinIsExactForAConstantAngularVelocity) {
   EXPECT_LT(RotationAngle(fit.Predict(1.0).q_WO, truth.RotationAt(1.0)), 1e-9);
 }
 
+// A tabulated rigid rotation gives the same bits as one stepped from t0,
+// before, at and beyond the table's end (a book-like tumble, 0.5 s table).
+TEST(SpinPath, ATabulatedTumbleIsTheSteppedOne) {
+  SpinPath spin;
+  spin.t0 = 0.1;
+  spin.q0_WO = glm::normalize(Quat(0.3, 0.5, -0.2, 0.8));
+  spin.w_W = Vec3(3, -8, 8.5);
+  spin.inertia.principal = Vec3(1.5e-3, 3.0e-3, 4.3e-3);
+  spin.inertia.q_OI = glm::normalize(Quat(0.9, 0.1, 0.3, -0.2));
+  SpinPath table = spin;
+  table.Tabulate(0.6);
+  for (double t : {0.05, 0.1, 0.1011, 0.37, 0.6, 0.6013, 0.9}) {
+    Quat q, q_table;
+    Vec3 w, w_table;
+    spin.StateAt(t, &q, &w);
+    table.StateAt(t, &q_table, &w_table);
+    EXPECT_EQ(q_table, q) << t;
+    EXPECT_EQ(w_table, w) << t;
+  }
+  // the tumble is not a constant ω (the table is of something)
+  SpinPath constant = spin;
+  constant.inertia = RigidInertia{};
+  EXPECT_GT(RotationAngle(constant.RotationAt(0.6), spin.RotationAt(0.6)), 0.1);
+}
+
 }  // namespace
 }  // namespace objik::ik

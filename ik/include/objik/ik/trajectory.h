@@ -118,6 +118,17 @@ struct SpinPath {
   Quat RotationAt(double t) const;
   // Orientation and world angular velocity at time t.
   void StateAt(double t, Quat* q_WO, Vec3* w_W_at_t) const;
+  // Keeps the rigid model's state after every integrator step up to t_end,
+  // so StateAt need not step from t0 on each call (a search over many
+  // times); StateAt gives the same bits with or without it. The table is
+  // of the fields as they are: Tabulate again after changing them.
+  // Allocates.
+  void Tabulate(double t_end);
+
+ private:
+  // state in the principal frame after k steps, k = 0 .. size − 1
+  std::vector<Quat> table_q_WI_;
+  std::vector<Vec3> table_w_I_;
 };
 
 // Predicted state of the object at one time.
