@@ -145,7 +145,11 @@ void Catcher::BeforeIk(double t) {
   for (int i = std::max(0, window_.size() - arrived); i < window_.size(); ++i) {
     log_.push_back(window_[i]);
   }
-  if (arrived > 0 && window_.size() >= options_.min_observations) {
+  // once the hand has closed, what is observed is the object in the hand,
+  // not its flight: the prediction the hand follows is kept as it was
+  const bool flying =
+      phase_ != CatchPhase::kClosed && phase_ != CatchPhase::kHolding;
+  if (flying && arrived > 0 && window_.size() >= options_.min_observations) {
     fit_ = ik::Fit(window_, fit_options_);
   }
   const bool due = t - last_decision_t_ >= options_.decide_every_s - 1e-9;

@@ -355,6 +355,7 @@ void Framework::Update(double dt) {
   for (Interaction* in : order) {
     if (in->alive) m.StepOne(in);
   }
+  for (Interaction* in : order) internal::PlaceAtFrameEnd(in);
 }
 
 void Framework::SetRecomputePolicy(RecomputePolicy policy) {

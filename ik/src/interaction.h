@@ -169,6 +169,11 @@ void StepHold(const Context& ctx, Interaction* in, ArmSolver* s,
 // One frame of CARRY / CARRY_STEADY / CARRY_AS_IS / BOTH carry.
 void StepCarry(const Context& ctx, Interaction* in,
                const std::vector<Sensed>& st);
+// At the end of a frame: a one-arm CARRY that places its object puts it on
+// the hand again, where another interaction (a HOLD of the same arm, later
+// in the frame) may have moved that hand since (kinematic mode: the arm
+// moves at once). Nothing changes when the hand did not move.
+void PlaceAtFrameEnd(Interaction* in);
 // Prepares the carry state when an interaction switches to `action`.
 void EnterAction(Interaction* in, Action action, const std::vector<Sensed>& st);
 

@@ -207,4 +207,10 @@ void StepCarry(const Context& ctx, Interaction* in,
   }
 }
 
+void PlaceAtFrameEnd(Interaction* in) {
+  if (in->alive && in->places && in->action == Action::kCarry && !in->both) {
+    PlaceOnHand(in, in->arms[0], nullptr);
+  }
+}
+
 }  // namespace objik::ik::internal

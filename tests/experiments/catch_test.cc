@@ -62,6 +62,26 @@ TEST(CatchTrials, CatchesAndHoldsABallInDynamicMode) {
   EXPECT_FALSE(miss.attempted);  // no false attempt
 }
 
+// Kinematic mode too: the caught ball stays in the closed hand, and the
+// hand on its path. (Before, the catcher went on fitting the observations
+// of the ball in the hand as a flight: the proxy turned with that fit, the
+// held arm jumped 73 mm in a step and the carried ball left the palm.)
+TEST(CatchTrials, HoldsTheCaughtBallInKinematicModeToo) {
+  sim::WorldOptions options;
+  options.mode = sim::DriveMode::kKinematic;
+  std::unique_ptr<sim::World> world = sim::World::Load(
+      std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml", options);
+  CatchTrials trials(world.get(), sim::ThrowOptions{}, 1, CatcherOptions{},
+                     ik::IkMethod::kAnalytic);
+  const CatchTrialResult r = trials.RunNext([](sim::Stepper* s) { s->Step(); });
+  EXPECT_EQ(r.object, "ball");
+  ASSERT_TRUE(r.caught) << "palm " << r.palm_err_mm << " mm";
+  EXPECT_LT(r.palm_err_mm, 1e-6);  // kinematic: exact
+  EXPECT_TRUE(r.held) << "hold error " << r.hold_err_mm_max << " mm";
+  EXPECT_LT(r.hold_err_mm_max, 1e-6);
+  EXPECT_TRUE(r.hold_arm_reached);
+}
+
 // A throw run in pieces (Begin, Advance, End: the viewer's way) is the
 // throw RunNext runs: the same record, step for step.
 TEST(CatchTrials, AThrowInPiecesIsTheThrowRunNextRuns) {
