@@ -37,6 +37,7 @@ CatcherOptions CatcherFor(const RunConfig& config, sim::World* world) {
   o.observer.rate_hz = config.obs_rate_hz;
   o.observer.latency_ms = config.latency_ms;
   o.sigma_m = 1e-3 * config.obs_noise_mm;
+  o.fit_drag = config.air_drag;
   // dynamic mode: the joint drive feeds the target's velocity and
   // acceleration forward (joint_controls.h), so the arm follows a moving
   // target with under a step of lag and the proxy needs no lead

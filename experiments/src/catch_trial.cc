@@ -129,8 +129,27 @@ void CatchTrials::Hold(Judge* judge, CatchTrialResult* r) {
   if (!(proxy.alive && proxy.reached)) r->hold_arm_reached = false;
 }
 
+ik::Vec3 CatchTrials::FreeFlightAt(const CatchTrialResult& r, double t_release,
+                                   double t, double t_touch) const {
+  const mjModel* m = world_->scene().model();
+  if (!(m->opt.density > 0) && !(m->opt.viscosity > 0)) {
+    return thrower_.PathOf(r.thrown, t_release).PositionAt(t);
+  }
+  const ik::Vec3 none(NAN);
+  if (t >= t_touch) return none;
+  for (size_t i = 1; i < r.path.size(); ++i) {
+    const std::array<double, 4>& a = r.path[i - 1];
+    const std::array<double, 4>& b = r.path[i];
+    if (t < a[0] || t > b[0]) continue;
+    const double u = (t - a[0]) / (b[0] - a[0]);
+    return ik::Vec3(a[1], a[2], a[3]) +
+           u * ik::Vec3(b[1] - a[1], b[2] - a[2], b[3] - a[3]);
+  }
+  return none;
+}
+
 void CatchTrials::PredictionError(const Catcher& catcher, double t_release,
-                                  CatchTrialResult* r) const {
+                                  double t_touch, CatchTrialResult* r) const {
   const std::vector<ik::Observation>& log = catcher.observations();
   ik::ObservationWindow early(static_cast<int>(log.size()) + 1);
   for (const ik::Observation& o : log) {
@@ -141,8 +160,7 @@ void CatchTrials::PredictionError(const Catcher& catcher, double t_release,
   const double t_ref =
       t_release +
       (std::isnan(r->catch_after_s) ? r->thrown.flight_s : r->catch_after_s);
-  const ik::Vec3 truth =
-      thrower_.PathOf(r->thrown, t_release).PositionAt(t_ref);
+  const ik::Vec3 truth = FreeFlightAt(*r, t_release, t_ref, t_touch);
   r->pred_err_300ms_mm = 1e3 * glm::length(fit.Predict(t_ref).p_WO - truth);
   r->pred_bound_300ms_mm =
       1e3 * kChi3Quantile95 * fit.PositionStdDev(t_ref, options_.sigma_m);
@@ -283,7 +301,9 @@ CatchTrialResult CatchTrials::End() {
     r.margin_mm = 1e3 * plan.margin_m;
     r.approach_cos = plan.approach_cos;
   }
-  if (stage_ != Stage::kSettling) PredictionError(*catcher_, t_release_, &r);
+  if (stage_ != Stage::kSettling) {
+    PredictionError(*catcher_, t_release_, judge.t_touch, &r);
+  }
   catcher_->EndThrow();
   stepper.SetIkUpdate(nullptr);
   stage_ = Stage::kIdle;

@@ -116,9 +116,15 @@ class CatchTrials {
   void OnIk(double dt);
   void Close(Judge* judge, double t_release, CatchTrialResult* r);
   void Hold(Judge* judge, CatchTrialResult* r);
-  // prediction_err_mm_p95_at_300ms of one throw (catch point or target).
-  void PredictionError(const Catcher& catcher, double t_release,
+  // prediction_err_mm_p95_at_300ms of one throw (catch point or target);
+  // t_touch: when the object first touched the character (NaN: never).
+  void PredictionError(const Catcher& catcher, double t_release, double t_touch,
                        CatchTrialResult* r) const;
+  // Where the thrown object is at time t in free flight: the thrower's
+  // path, or in a medium (air drag) the recorded flight, interpolated; NaN
+  // where the record has no free flight (after t_touch, in the hand).
+  ik::Vec3 FreeFlightAt(const CatchTrialResult& r, double t_release, double t,
+                        double t_touch) const;
 
   sim::World* world_;
   sim::Thrower thrower_;

@@ -93,6 +93,7 @@ void Catcher::BeginThrow(sim::MujocoObject* object, double t_release) {
   log_.clear();
   fit_options_ = {};
   fit_options_.model.dt = world_->scene().timestep();
+  fit_options_.fit_drag = options_.fit_drag;
   fit_options_.inertia = sim::InertiaOf(world_->scene(), object->body());
   // ω from the last two samples (ω changes along a tumbling flight)
   const double period = options_.observer.rate_hz > 0

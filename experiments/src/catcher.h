@@ -89,6 +89,9 @@ struct CatcherOptions {
   // A committed plan whose corridor is now this far outside is aborted [m].
   double abort_margin_m = 0.03;
   double lead_s = 0;  // proxy ahead of the schedule [s]
+  // The flight has air drag (--air-drag): the fit adds a constant
+  // acceleration (ik::FitOptions::fit_drag).
+  bool fit_drag = false;
   // After the ride-down the hand draws the caught object in toward its
   // shoulder, to this share of the reach radius, within draw_in_s (a
   // catcher brings the ball to the body; the held grip stays reachable).

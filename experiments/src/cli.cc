@@ -44,6 +44,8 @@ void AddView(CLI::App& app, ViewArgs* args) {
                  "start) and draw the catcher's prediction; dynamic unless "
                  "--mode");
   view->add_option("--seed", args->seed, "--catch: the throws' seed");
+  view->add_flag("--air-drag", args->air_drag,
+                 "fill the scene with air (MuJoCo's fluid forces)");
 }
 
 void AddIdentify(CLI::App& app, IdentifyArgs* args) {
@@ -81,6 +83,9 @@ void AddRun(CLI::App& app, RunArgs* args) {
   run->add_option("--latency-ms", args->latency_ms,
                   "catch: observation latency [ms]")
       ->check(CLI::NonNegativeNumber);
+  run->add_flag("--air-drag", args->air_drag,
+                "fill the scene with air (MuJoCo's fluid forces); catch: the "
+                "predictor fits the drag");
 }
 
 }  // namespace

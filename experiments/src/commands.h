@@ -25,7 +25,8 @@ struct ViewArgs {
   // --catch: seeded throws at the character, one per T key (headless: one
   // at the start), the catcher's prediction drawn; dynamic unless --mode
   bool catch_throws = false;
-  int seed = 1;  // the throws' seed
+  int seed = 1;           // the throws' seed
+  bool air_drag = false;  // --air-drag: the scene filled with air
 };
 int RunView(const ViewArgs& args, std::ostream& out, std::ostream& err);
 
@@ -50,6 +51,7 @@ struct RunArgs {
   double obs_noise_mm = 0;  // --obs-noise-mm (catch)
   double obs_rate_hz = 0;   // --obs-rate-hz (catch; 0 = every step)
   double latency_ms = 0;    // --latency-ms (catch)
+  bool air_drag = false;    // --air-drag (catch)
 };
 int RunExperiment(const RunArgs& args, std::ostream& out, std::ostream& err);
 

@@ -93,6 +93,7 @@ sim::DriveMode RunConfig::drive_mode() const {
 std::unique_ptr<sim::World> RunConfig::LoadWorld() const {
   sim::WorldOptions options;
   options.mode = drive_mode();
+  options.air_drag = air_drag;
   std::unique_ptr<sim::World> world = sim::World::Load(scene, options);
   CheckExperimentWorld(*world, scene);
   return world;

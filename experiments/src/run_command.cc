@@ -161,6 +161,7 @@ Summary WriteRunOutputs(const RunConfig& config, const ResultSink& sink,
   summary.commit = commit;
   summary.config.Set("mode", config.mode);
   summary.config.Set("method", config.method);
+  summary.config.Set("air_drag", config.air_drag ? 1 : 0);
   summary.config.Set("scene", SceneForSummary(config.scene, source_dir));
   for (const auto& [key, value] : sink.config().entries()) {
     summary.config.Set(key, value);
@@ -208,6 +209,7 @@ int RunExperiment(const RunArgs& args, std::ostream& out, std::ostream& err) {
   config.obs_noise_mm = args.obs_noise_mm;
   config.obs_rate_hz = args.obs_rate_hz;
   config.latency_ms = args.latency_ms;
+  config.air_drag = args.air_drag;
   config.progress = StderrIsTerminal();
   try {
     return RunExperiments(ExperimentRegistry::BuiltIn(), config,

@@ -138,9 +138,10 @@ void PlayClip(sim::World* world, const std::string& clip) {
 // printed.
 class CatchView {
  public:
-  CatchView(sim::World* world, uint64_t seed, std::ostream& err)
+  CatchView(sim::World* world, uint64_t seed, const CatcherOptions& catcher,
+            std::ostream& err)
       : world_(world),
-        trials_(world, sim::ThrowOptions{}, seed, CatcherOptions{},
+        trials_(world, sim::ThrowOptions{}, seed, catcher,
                 ik::IkMethod::kAnalytic),
         err_(err) {}
 
@@ -208,6 +209,7 @@ int RunView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
   options.mode =
       dynamic ? sim::DriveMode::kDynamic : sim::DriveMode::kKinematic;
   options.clip_dir = ClipDirFor(args.scene);
+  options.air_drag = args.air_drag;
   std::unique_ptr<sim::World> world = sim::World::Load(args.scene, options);
   // the script (or none: the keys start interactions)
   Script script;
@@ -265,8 +267,10 @@ int RunView(const ViewArgs& args, std::ostream& out, std::ostream& err) {
   std::unique_ptr<CatchView> catch_view;
   if (args.catch_throws) {
     try {
+      CatcherOptions catcher;
+      catcher.fit_drag = args.air_drag;
       catch_view = std::make_unique<CatchView>(
-          world.get(), static_cast<uint64_t>(args.seed), err);
+          world.get(), static_cast<uint64_t>(args.seed), catcher, err);
     } catch (const sim::SceneError& e) {
       err << "objik view: --catch needs the thrown objects (free bodies "
              "ball, bottle, book and card, as in scenes/catch.xml): "

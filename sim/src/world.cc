@@ -45,6 +45,10 @@ std::unique_ptr<World> World::Load(const std::string& path,
 
 World::World(Scene scene, const WorldOptions& options)
     : scene_(std::move(scene)), stepper_(&scene_) {
+  if (options.air_drag) {
+    scene_.model()->opt.density = kAirDensity_kgpm3;
+    scene_.model()->opt.viscosity = kAirViscosity_Pas;
+  }
   std::vector<std::string> roots = FindCharacterRoots(scene_);
   if (!options.character.empty()) {
     if (std::find(roots.begin(), roots.end(), options.character) ==

@@ -197,6 +197,30 @@ TEST(CatchExperiment, MatchesTheBaselineSummary) {
   }
 }
 
+// --air-drag: the run's world is filled with air and the summary says so.
+// (The drag term of the fit:
+// Fit.WithDragFitsAConstantExtraAccelerationExactly.)
+TEST(CatchExperiment, AirDragFillsTheWorldAndIsRecorded) {
+  const fs::path out = fs::temp_directory_path() / "objik_catch_air_drag";
+  fs::remove_all(out);
+  RunConfig config;
+  config.experiment = "catch";
+  config.scene = std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml";
+  config.seed = 1;
+  config.trials = 2;
+  config.air_drag = true;
+  config.out_dir = out.string();
+  std::ostringstream ignored;
+  ASSERT_EQ(RunExperiments(ExperimentRegistry::BuiltIn(), config,
+                           OBJIK_SOURCE_DIR, ignored, ignored),
+            0);
+  const Summary summary = ReadSummary(out / "catch.summary.json");
+  ASSERT_NE(summary.config.Find("air_drag"), nullptr);
+  EXPECT_EQ(summary.config.Find("air_drag")->Csv(), "1");
+  std::unique_ptr<sim::World> world = config.LoadWorld();
+  EXPECT_EQ(world->scene().model()->opt.density, sim::kAirDensity_kgpm3);
+}
+
 TEST(CatchExperiment, FailsCleanlyOnABadScene) {
   RunConfig config;
   config.experiment = "catch";

@@ -119,8 +119,8 @@ TEST(RunExperiments, WritesCsvSummaryAndReport) {
   std::vector<std::string> keys;
   for (const auto& entry : summary.config.entries())
     keys.push_back(entry.first);
-  EXPECT_EQ(keys,
-            (std::vector<std::string>{"mode", "method", "scene", "steps"}));
+  EXPECT_EQ(keys, (std::vector<std::string>{"mode", "method", "air_drag",
+                                            "scene", "steps"}));
   EXPECT_EQ(summary.config.Find("scene")->Json(), "\"scenes/mug_only.xml\"");
   keys.clear();
   for (const auto& entry : summary.metrics.entries())

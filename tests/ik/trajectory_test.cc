@@ -13,11 +13,13 @@ namespace {
 
 constexpr double kDt = 0.002;
 
-// Steps a flight exactly as MuJoCo's Euler does: v += dt g, x += dt v.
+// Steps a flight exactly as MuJoCo's Euler does: v += dt g, x += dt v
+// (with `extra`, a constant acceleration besides gravity).
 ObservationWindow SemiImplicitFlight(Vec3 p, Vec3 v, int steps, int every,
-                                     double t_start = 0.0) {
+                                     double t_start = 0.0,
+                                     Vec3 extra = Vec3(0.0)) {
   ObservationWindow window(steps / every + 2);
-  const Vec3 g(0, 0, -kGravity);
+  const Vec3 g = Vec3(0, 0, -kGravity) + extra;
   for (int n = 0; n <= steps; ++n) {
     if (n % every == 0) {
       Observation o;
@@ -81,6 +83,37 @@ TEST(Fit, IsExactOnASemiImplicitEulerFlight) {
   EXPECT_LT(fit.rms_residual_m, 1e-12);
   const ObservationWindow truth = SemiImplicitFlight(p0, v0, 500, 500);
   EXPECT_LT(glm::length(fit.Predict(1.0).p_WO - truth.newest().p_WO), 1e-9);
+}
+
+// --air-drag's first order: a constant acceleration besides gravity is
+// fitted exactly, and the prediction follows it; without fit_drag the same
+// flight is mispredicted. Two observation times leave the drag-free fit.
+TEST(Fit, WithDragFitsAConstantExtraAccelerationExactly) {
+  const Vec3 p0(4, -0.5, 1.5), v0(-6, 0.8, 3.5), drag(1.2, -0.1, 0.4);
+  const ObservationWindow window =
+      SemiImplicitFlight(p0, v0, 150, 10, 0.0, drag);
+  FitOptions options;
+  options.fit_drag = true;
+  const TrajectoryFit fit = Fit(window, options);
+  ASSERT_TRUE(fit.ok());
+  EXPECT_LT(glm::length(fit.drag_W - drag), 1e-9);
+  EXPECT_LT(fit.rms_residual_m, 1e-12);
+  const Vec3 truth =
+      SemiImplicitFlight(p0, v0, 500, 500, 0.0, drag).newest().p_WO;
+  EXPECT_LT(glm::length(fit.Predict(1.0).p_WO - truth), 1e-9);
+  EXPECT_GT(glm::length(Fit(window).Predict(1.0).p_WO - truth), 0.1);
+  // the third unknown widens the bound
+  EXPECT_GT(fit.PositionStdDev(1.0, 0.005),
+            Fit(window).PositionStdDev(1.0, 0.005));
+  ObservationWindow two(4);
+  two.Push(window[0]);
+  two.Push(window[1]);
+  FitOptions two_options = options;
+  two_options.min_observations = 2;
+  const TrajectoryFit fallback = Fit(two, two_options);
+  ASSERT_TRUE(fallback.ok());
+  EXPECT_EQ(fallback.drag_W, Vec3(0.0));
+  EXPECT_EQ(fallback.path.model.g_W, Vec3(0, 0, -kGravity));
 }
 
 // The bias ½ g dt τ is linear in τ: a position fit of the textbook parabola

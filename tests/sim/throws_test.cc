@@ -7,6 +7,7 @@
 
 #include "objik/sim/errors.h"
 #include "objik/sim/mj_math.h"
+#include "objik/sim/world.h"
 #include "sim/mujoco_fixture.h"
 
 namespace objik::sim {
@@ -258,6 +259,31 @@ TEST_F(MujocoTest, ThrowLabelsAgreeWithTheSimulatedFlights) {
   }
   // the object reaches its target untouched (bar the odd graze of an arm)
   EXPECT_LE(early_contacts, 4);
+}
+
+// --air-drag (issue 6 §1): the scene filled with air, so MuJoCo's fluid
+// forces slow a thrown ball; without it the scene's own medium (none).
+TEST(WorldOptions, AirDragFillsTheSceneWithAirAndSlowsAThrownBall) {
+  ik::Vec3 landed[2];
+  for (int drag = 0; drag < 2; ++drag) {
+    WorldOptions options;
+    options.air_drag = drag == 1;
+    std::unique_ptr<World> world = World::Load(
+        std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml", options);
+    const mjModel* m = world->scene().model();
+    EXPECT_EQ(m->opt.density, drag ? kAirDensity_kgpm3 : 0.0);
+    EXPECT_EQ(m->opt.viscosity, drag ? kAirViscosity_Pas : 0.0);
+    mjData* d = world->scene().data();
+    const int body = world->scene().BodyId("ball");
+    const int qpos = m->jnt_qposadr[m->body_jntadr[body]];
+    const int dof = m->jnt_dofadr[m->body_jntadr[body]];
+    FromVec3(ik::Vec3(-3, 3, 2.5), d->qpos + qpos);  // high above the table
+    FromVec3(ik::Vec3(6, 0, 2), d->qvel + dof);
+    for (int n = 0; n < 250; ++n) mj_step(m, d);  // 0.5 s
+    landed[drag] = ToVec3(d->qpos + qpos);
+  }
+  // air slows the ball along its flight by centimetres in half a second
+  EXPECT_GT(landed[0].x - landed[1].x, 0.01);
 }
 
 }  // namespace

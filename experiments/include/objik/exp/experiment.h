@@ -49,6 +49,8 @@ struct RunConfig {
   double obs_noise_mm = 0;
   double obs_rate_hz = 0;
   double latency_ms = 0;
+  // --air-drag: the scene filled with air (sim::WorldOptions::air_drag).
+  bool air_drag = false;
 
   // mode as the simulation's drive mode.
   sim::DriveMode drive_mode() const;

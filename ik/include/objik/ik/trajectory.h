@@ -161,6 +161,10 @@ struct FitOptions {
   // (ω changes along the flight); the span 1 step (e.g. 0.002) recovers it
   // exactly from noise-free observations taken every step.
   double spin_window_s = 0;
+  // Air drag to first order: also fit a constant acceleration besides
+  // gravity (three unknowns per axis); the path's model.g_W is then gravity
+  // plus it. Without three distinct observation times, the drag-free fit.
+  bool fit_drag = false;
 };
 
 // The least-squares estimate of a flight from an ObservationWindow.
@@ -177,6 +181,12 @@ struct TrajectoryFit {
   double cov_pp = 0;  // [1]
   double cov_pv = 0;  // [1/s]
   double cov_vv = 0;  // [1/s²]
+  // With FitOptions::fit_drag, the fitted acceleration a (model.g_W minus
+  // gravity) and its covariance with p0 and v0 (0 without).
+  Vec3 drag_W{0.0};   // [m/s²]
+  double cov_pa = 0;  // [1/s²]
+  double cov_va = 0;  // [1/s³]
+  double cov_aa = 0;  // [1/s⁴]
 
   bool ok() const { return status == FitStatus::kOk; }
   // Predicted position, velocity and orientation at time t.

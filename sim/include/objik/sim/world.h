@@ -16,11 +16,20 @@
 namespace objik::sim {
 
 // How to set a world up.
+// Air at 20 °C (issue 6 §1's optional drag: MuJoCo's fluid forces, its
+// inertia-box model, act on every body when the medium has a density or a
+// viscosity).
+inline constexpr double kAirDensity_kgpm3 = 1.204;
+inline constexpr double kAirViscosity_Pas = 1.81e-5;
+
 struct WorldOptions {
   std::string character;  // root body name; "" = every character found
   DriveMode mode = DriveMode::kKinematic;
   // Folder of *.clip files; "" = the `clips` folder beside the scene file.
   std::string clip_dir;
+  // Fill the scene with air (kAirDensity_kgpm3, kAirViscosity_Pas),
+  // overriding its <option density viscosity>.
+  bool air_drag = false;
 };
 
 // Root bodies of the characters of a scene: children of the world body whose
