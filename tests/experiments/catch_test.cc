@@ -172,21 +172,28 @@ BaselineRule CatchRule(const std::string& metric) {
   return rule;
 }
 
-// `objik run catch --trials 10 --seed 1` against the committed baseline.
-TEST(CatchExperiment, MatchesTheBaselineSummary) {
-  const fs::path out = fs::temp_directory_path() / "objik_catch_regression";
+// `objik run catch --seed 1 --trials N [--air-drag]` into a fresh
+// temporary `folder`; its summary.
+Summary RunCatch(const std::string& folder, int trials, bool air_drag) {
+  const fs::path out = fs::temp_directory_path() / folder;
   fs::remove_all(out);
   RunConfig config;
   config.experiment = "catch";
   config.scene = std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml";
   config.seed = 1;
-  config.trials = 10;
+  config.trials = trials;
+  config.air_drag = air_drag;
   config.out_dir = out.string();
   std::ostringstream ignored;
-  ASSERT_EQ(RunExperiments(ExperimentRegistry::BuiltIn(), config,
+  EXPECT_EQ(RunExperiments(ExperimentRegistry::BuiltIn(), config,
                            OBJIK_SOURCE_DIR, ignored, ignored),
             0);
-  const Summary current = ReadSummary(out / "catch.summary.json");
+  return ReadSummary(out / "catch.summary.json");
+}
+
+// `objik run catch --trials 10 --seed 1` against the committed baseline.
+TEST(CatchExperiment, MatchesTheBaselineSummary) {
+  const Summary current = RunCatch("objik_catch_regression", 10, false);
   const Summary baseline = ReadSummary(fs::path(OBJIK_SOURCE_DIR) /
                                        "results/baseline/catch.summary.json");
   ASSERT_NE(current.config.Find("mode"), nullptr);
@@ -201,24 +208,14 @@ TEST(CatchExperiment, MatchesTheBaselineSummary) {
 // (The drag term of the fit:
 // Fit.WithDragFitsAConstantExtraAccelerationExactly.)
 TEST(CatchExperiment, AirDragFillsTheWorldAndIsRecorded) {
-  const fs::path out = fs::temp_directory_path() / "objik_catch_air_drag";
-  fs::remove_all(out);
-  RunConfig config;
-  config.experiment = "catch";
-  config.scene = std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml";
-  config.seed = 1;
-  config.trials = 2;
-  config.air_drag = true;
-  config.out_dir = out.string();
-  std::ostringstream ignored;
-  ASSERT_EQ(RunExperiments(ExperimentRegistry::BuiltIn(), config,
-                           OBJIK_SOURCE_DIR, ignored, ignored),
-            0);
-  const Summary summary = ReadSummary(out / "catch.summary.json");
+  const Summary summary = RunCatch("objik_catch_air_drag", 2, true);
   ASSERT_NE(summary.config.Find("air_drag"), nullptr);
   EXPECT_EQ(summary.config.Find("air_drag")->Csv(), "1");
-  std::unique_ptr<sim::World> world = config.LoadWorld();
-  EXPECT_EQ(world->scene().model()->opt.density, sim::kAirDensity_kgpm3);
+  RunConfig config;  // the run's world
+  config.scene = std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml";
+  config.air_drag = true;
+  EXPECT_EQ(config.LoadWorld()->scene().model()->opt.density,
+            sim::kAirDensity_kgpm3);
 }
 
 TEST(CatchExperiment, FailsCleanlyOnABadScene) {
