@@ -6,8 +6,7 @@
 #include <memory>
 #include <sstream>
 
-#include "catch_decorations.h"
-#include "catch_trial.h"
+#include "catch_view.h"
 #include "commands.h"
 #include "grasp_decorations.h"
 #include "objik/exp/cli.h"
@@ -132,55 +131,6 @@ void PlayClip(sim::World* world, const std::string& clip) {
     world->player(i).Play(*found, 0.0);
   }
 }
-
-// The viewer's catch mode: seeded throws (CatchTrials), one per key press,
-// the catcher's view of each drawn (AddCatchDecorations) and its outcome
-// printed.
-class CatchView {
- public:
-  CatchView(sim::World* world, uint64_t seed, const CatcherOptions& catcher,
-            std::ostream& err)
-      : world_(world),
-        trials_(world, sim::ThrowOptions{}, seed, catcher,
-                ik::IkMethod::kAnalytic),
-        err_(err) {}
-
-  // Starts the next throw (ending a running one).
-  void Throw() {
-    if (trials_.running()) Report(trials_.End());
-    trials_.Begin();
-  }
-  void Step() {
-    if (!trials_.running()) {
-      world_->stepper().Step();
-    } else if (!trials_.Advance([](sim::Stepper* s) { s->Step(); })) {
-      Report(trials_.End());
-    }
-  }
-  void Reset() {
-    if (trials_.running()) trials_.End();
-    world_->Reset();
-  }
-  void Decorate(sim::Decorations* decor) const {
-    if (trials_.running() && trials_.catcher() != nullptr) {
-      AddCatchDecorations(*trials_.catcher(), world_->stepper().time(), decor);
-    }
-  }
-
- private:
-  void Report(const CatchTrialResult& r) {
-    err_ << "objik view: throw " << r.thrown.index << " (" << r.object << ", "
-         << (r.thrown.catchable ? "catchable" : "not catchable") << "): "
-         << (r.held        ? "caught and held"
-             : r.attempted ? "missed (" + r.end_phase + ")"
-                           : "not attempted")
-         << "\n";
-  }
-
-  sim::World* world_;
-  CatchTrials trials_;
-  std::ostream& err_;
-};
 
 constexpr const char* kCatchKeyHelp = "T";
 constexpr const char* kCatchKeyActions = "throw the next object";

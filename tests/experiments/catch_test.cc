@@ -10,6 +10,7 @@
 
 #include "../../experiments/src/catch_decorations.h"
 #include "../../experiments/src/catch_trial.h"
+#include "../../experiments/src/catch_view.h"
 #include "objik/exp/experiment.h"
 #include "objik/exp/results_io.h"
 
@@ -158,6 +159,29 @@ TEST(CatchDecorations, DrawTheObservationsThePredictionAndThePlan) {
   EXPECT_EQ(going.spheres[going.spheres.size() - 2].p_W,
             trials.catcher()->plan().p_WC_catch);
   trials.End();
+}
+
+// The viewer's catch mode: a key press throws, the steps carry the throw
+// to its end, and its outcome is printed (seed 1's first throw, a ball,
+// is caught and held); between throws the world steps on its own.
+TEST(CatchView, ThrowsStepsAndReportsTheOutcome) {
+  std::unique_ptr<sim::World> world = DynamicCatchWorld();
+  std::ostringstream err;
+  CatchView view(world.get(), 1, CatcherOptions{}, err);
+  EXPECT_FALSE(view.running());
+  view.Throw();
+  ASSERT_TRUE(view.running());
+  int steps = 0;
+  while (view.running() && steps < 2000) {
+    view.Step();
+    ++steps;
+  }
+  EXPECT_FALSE(view.running());
+  EXPECT_EQ(err.str(),
+            "objik view: throw 0 (ball, catchable): caught and held\n");
+  const double t = world->stepper().time();
+  view.Step();
+  EXPECT_GT(world->stepper().time(), t);
 }
 
 // Higher is better for the success figures and the diagnostic fractions.
