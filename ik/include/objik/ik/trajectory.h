@@ -74,7 +74,8 @@ struct BallisticModel {
   double dt = 0.002;
 };
 
-// A drag-free flight anchored at time t0:
+// A flight under a constant acceleration g (gravity; with a drag fit,
+// FitOptions::fit_drag, gravity plus the fitted drag) anchored at time t0:
 //   p(t) = p0 + v0 τ + ½ g τ (τ + dt),   v(t) = v0 + g τ,   τ = t − t0.
 // At the integrator's step times p and v are exactly MuJoCo's qpos and qvel
 // (v is the velocity state, not dp/dt of the interpolating polynomial).
