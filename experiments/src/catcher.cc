@@ -75,6 +75,8 @@ Catcher::Catcher(sim::World* world, ik::Framework* framework,
   for (ik::Arm arm : {ik::Arm::kRight, ik::Arm::kLeft}) {
     rigs_[ik::ArmIndex(arm)] =
         ik::BuildArmOutputRig(*character_, skeleton_, arm);
+    checked_[ik::ArmIndex(arm)] = ik::NarrowedHinges(
+        rigs_[ik::ArmIndex(arm)], options_.intercept.wrist_margin_deg);
   }
   envelope_ = sim::ShoulderEnvelope(world_->scene());
   wrist_[0] = WristRangeOf(world_->scene(), "r_");
@@ -135,6 +137,11 @@ ik::InterceptJob Catcher::Job(double t_now) const {
     a.hand_thickness = rig.bones.rig.hand_thickness;
     a.rig = rig.bones.rig;
     a.wrist = wrist_[i];
+    if (rig.use_wrist_hinges && rig.wrist.ok) {
+      a.output = &checked_[i];
+      a.R_W_parent =
+          character_->BoneRotation(character_->Parent(rig.bones.upper_arm));
+    }
   }
   return job;
 }
@@ -190,7 +197,7 @@ void Catcher::Decide(double t) {
   const ik::Arm arm = job.arms[plan.arm].arm;
   proxy_id_ = framework_->NewInteraction(
       character_, proxy_.get(), plan_.grab_s + dt, arm, ik::Action::kGrab,
-      plan.primitive, plan.direction);
+      plan.primitive, plan.direction, -1, plan.variant);
   phase_ = proxy_id_ >= 0 ? CatchPhase::kReaching : CatchPhase::kRefused;
 }
 
@@ -270,7 +277,7 @@ void Catcher::TakeOver() {
   const ik::Arm arm = plan_.arm == 0 ? ik::Arm::kRight : ik::Arm::kLeft;
   carry_id_ = framework_->NewInteraction(character_, object_, 0.0, arm,
                                          ik::Action::kCarry, plan_.primitive,
-                                         CarryDirection());
+                                         CarryDirection(), -1, plan_.variant);
   phase_ = carry_id_ >= 0 ? CatchPhase::kHolding : CatchPhase::kMissed;
 }
 

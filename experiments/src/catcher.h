@@ -184,6 +184,7 @@ class Catcher {
   ik::Character* character_;
   ik::Skeleton skeleton_;
   ik::ArmOutputRig rigs_[2];
+  ik::ArmOutputRig checked_[2];  // rigs_ with the grip check's margin
   sim::ReachEnvelope envelope_;
   ik::WristRange wrist_[2];  // right, left
   std::unique_ptr<sim::ObjectObserver> observer_;

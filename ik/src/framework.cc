@@ -205,7 +205,7 @@ Framework::~Framework() = default;
 int Framework::NewInteraction(Character* character, Object* object,
                               double duration, Arm arm, Action action,
                               int primitive_index, int direction,
-                              int left_primitive_index) {
+                              int left_primitive_index, int grip_variant) {
   Impl& m = *impl_;
   if (character == nullptr) return m.Refuse("no character given");
   if (object == nullptr) return m.Refuse("no object given");
@@ -239,6 +239,7 @@ int Framework::NewInteraction(Character* character, Object* object,
     s.rig = &rig;
     s.primitive = primitive_index;
     s.direction = direction;
+    s.fixed_variant = s.grip_variant = std::max(grip_variant, -1);
     if (a == Arm::kLeft && in->both) {
       const bool own =
           left_primitive_index >= 0 && left_primitive_index < count;

@@ -206,6 +206,10 @@ bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s) {
     return true;
   }
   job.variant = s->grip_variant;
+  if (job.variant >= GraspVariantCount(job)) {
+    s->grip_variant = s->fixed_variant = -1;  // out of range: choose
+    return SolveGrasp(in, st, s);
+  }
   const GraspResult g = job.Run();
   if (g.status != IkStatus::kOk) return false;
   s->grasp = g;
@@ -329,7 +333,8 @@ ReachKeys GrabKeys(const Context& ctx, const Interaction& in, const Sensed& st,
 bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
               ArmSolver* s, bool start) {
   if (start) {
-    s->grip_variant = -1;  // a new GRAB chooses its grip anew
+    // a new GRAB chooses its grip anew, unless NewInteraction fixed it
+    s->grip_variant = s->fixed_variant;
     s->swivel_hint_deg = std::nan("");
     s->swivel_step_deg = std::nan("");
     s->swivel_misses = 0;

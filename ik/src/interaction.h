@@ -46,6 +46,7 @@ struct ArmSolver {
   int direction = 0;
   int grip_variant = -1;  // GraspJob::variant chosen at the GRAB's start
                           // (GripChoiceJob); -1 = choose on the next solve
+  int fixed_variant = -1;  // the variant NewInteraction was given, or -1
   const ArmOutputRig* rig = nullptr;
   double swivel_hint_deg = std::nan("");  // the last target's swivel
                                           // (ArmSwivelJob::hint_deg)

@@ -5,8 +5,7 @@
 #include <cmath>
 #include <glm/geometric.hpp>
 
-#include "objik/ik/catch_grip.h"
-#include "objik/ik/grasp.h"
+#include "intercept_internal.h"
 #include "objik/ik/reach_motion.h"
 
 namespace objik::ik {
@@ -40,97 +39,24 @@ double Clearance(const InterceptArm& a, const CatchLimits& l, const Vec3& p_W) {
   return std::min(inside, ahead);
 }
 
-// Wrist angles of the grip beyond the arm's range shrunk by `margin_deg`
-// [deg] (0 without a rig; 180 when the arm cannot reach the wrist target).
-double GripWristExcess(const InterceptArm& a, double margin_deg,
-                       const GraspResult& g) {
-  if (!(a.rig.fore_len > 0)) return 0;
-  WristRange range = a.wrist;
-  range.ext_min_deg += margin_deg;
-  range.ext_max_deg -= margin_deg;
-  range.ulnar_min_deg += margin_deg;
-  range.ulnar_max_deg -= margin_deg;
-  range.twist_max_deg -= margin_deg;
-  ArmIkJob ik;
-  ik.arm = a.arm;
-  ik.axes = a.axes;
-  ik.p_WS = a.p_WS;
-  ik.p_WT = g.p_WT;
-  ik.hand_long_W = g.hand_long_W;
-  ik.hand_back_W = g.hand_back_W;
-  ik.rig = a.rig;
-  const ArmIkResult r = ik.Run();
-  if (r.status != IkStatus::kOk || !r.reached) return 180;
-  return WristExcessDeg(range, r.wrist_ext_deg, r.wrist_ulnar_deg,
-                        r.wrist_twist_deg);
-}
-
-// One catch grip at the predicted state: the grasp and its wrist excess.
-GraspResult CatchGrasp(const InterceptJob& job, const InterceptArm& a,
-                       const TrajectoryState& s, const CatchGrip& grip,
-                       double* excess) {
-  GraspJob g;
-  g.primitive = grip.primitive;
-  g.direction = grip.direction;
-  g.p_WO = s.p_WO;
-  g.R_WO = glm::normalize(s.q_WO);
-  g.arm = a.arm;
-  g.axes = a.axes;
-  g.p_WS = a.p_WS;
-  g.upper_len = a.upper_len;
-  g.hand_len = a.hand_len;
-  g.hand_thickness = a.hand_thickness;
-  const GraspResult r = g.Run();
-  *excess = r.status == IkStatus::kOk
-                ? GripWristExcess(a, job.options.wrist_margin_deg, r)
-                : 1e9;
-  return r;
-}
-
-// The grip with the palm facing the incoming object best among those the
-// wrist can take, at the predicted state (a sphere: over the candidate
-// catch normals, catch_grip.h; a cylinder: both thumb directions); false when
-// no primitive can be grasped (plan->wrist_excess_deg: the smallest excess
-// seen).
-bool BestGrip(const InterceptJob& job, const InterceptArm& a,
-              const TrajectoryState& s, InterceptPlan* plan) {
-  const double speed = glm::length(s.v_WO);
-  const Vec3 incoming = speed > 1e-9 ? s.v_WO / speed : -a.axes.forward;
-  const Quat R_WO = glm::normalize(s.q_WO);
-  bool found = false;
-  plan->wrist_excess_deg = 1e9;
-  for (size_t i = 0; i < job.primitives->size(); ++i) {
-    const Primitive& p = (*job.primitives)[i];
-    // spheres: the candidate normals; cylinders: the thumb along or
-    // against the axis (SPEC §2 direction); others: their one grip
-    const int count = p.type == PrimitiveType::kSphere     ? kCatchNormals
-                      : p.type == PrimitiveType::kCylinder ? 2
-                                                           : 1;
-    for (int k = 0; k < count; ++k) {
-      const Vec3 normal = CatchNormal(incoming, k);
-      CatchGrip grip = CatchGripOf(p, R_WO, normal);
-      if (p.type == PrimitiveType::kCylinder) grip.direction = k == 0 ? 1 : -1;
-      double excess = 0;
-      const GraspResult r = CatchGrasp(job, a, s, grip, &excess);
-      plan->wrist_excess_deg = std::min(plan->wrist_excess_deg, excess);
-      if (excess > 0) continue;
-      // the palm normal is −back; the object comes from −incoming
-      const double cos = glm::dot(r.hand_back_W, incoming);
-      if (!found || cos > plan->approach_cos) {
-        plan->approach_cos = cos;
-        plan->primitive = static_cast<int>(i);
-        plan->direction = grip.direction;
-        plan->back_W = normal;
-        plan->p_WC_catch = r.p_WC;
-        plan->hand_back_W = r.hand_back_W;
-        found = true;
-      }
-    }
-  }
-  return found;
-}
-
 }  // namespace
+
+ArmOutputRig NarrowedHinges(const ArmOutputRig& rig, double margin_deg) {
+  ArmOutputRig narrowed = rig;
+  const double m = margin_deg * M_PI / 180;
+  const auto narrow = [m](double* lo, double* hi) {
+    const double mid = 0.5 * (*lo + *hi);
+    *lo = std::min(*lo + m, mid);
+    *hi = std::max(*hi - m, mid);
+  };
+  for (WristHinges* w : {&narrowed.wrist, &narrowed.shoulder}) {
+    if (!w->ok) continue;
+    narrow(&w->twist_lower_rad, &w->twist_upper_rad);
+    narrow(&w->first_lower_rad, &w->first_upper_rad);
+    narrow(&w->second_lower_rad, &w->second_upper_rad);
+  }
+  return narrowed;
+}
 
 double WristExcessDeg(const WristRange& range, double ext_deg, double ulnar_deg,
                       double twist_deg) {
@@ -227,7 +153,7 @@ InterceptPlan InterceptJob::Evaluate(int arm, double t_catch) const {
   plan.margin_m =
       CorridorMargin(fit->path, c, a.reach, a.p_WS, a.axes.forward, o.limits);
   if (plan.time_slack_s < 0 || plan.margin_m < 0) return plan;
-  if (!BestGrip(*this, a, s, &plan)) {
+  if (!internal::BestGrip(*this, a, s, &plan)) {
     plan.approach_cos = -2;
     return plan;
   }

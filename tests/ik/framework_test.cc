@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "fake_character.h"
+#include "objik/ik/grasp.h"
 #include "objik/ik/grasp_choice.h"
 #include "objik/ik/rotation.h"
 
@@ -363,6 +364,53 @@ TEST(Framework, GrabTakesTheGripTheWristCanTake) {
     rig = BuildHumanoidRig();  // back to the rest pose
   }
   EXPECT_EQ(checked, 3);  // such placements exist
+}
+
+TEST(Framework, GrabTakesTheGripItIsGiven) {
+  FakeCharacter rig = BuildHumanoidRig();
+  const Skeleton sk = IdentifySkeleton(rig);
+  ASSERT_TRUE(sk.ok) << sk.reason;
+  const ArmBones& arm = sk.arms[ArmIndex(Arm::kRight)];
+  Primitive book;
+  book.type = PrimitiveType::kBox;
+  book.size = {0.1, 0.07, 0.015};
+  GraspJob grasp;
+  grasp.primitive = book;
+  grasp.p_WO = rig.BonePosition(arm.upper_arm) + Vec3(0.35, 0.05, -0.2);
+  grasp.R_WO = glm::angleAxis(0.4, glm::normalize(Vec3(1, 2, 3)));
+  grasp.arm = Arm::kRight;
+  grasp.axes = CurrentBodyAxes(sk, rig);
+  grasp.p_WS = rig.BonePosition(arm.upper_arm);
+  grasp.upper_len = arm.rig.upper_len;
+  grasp.hand_len = arm.rig.hand_len;
+  grasp.hand_thickness = arm.rig.hand_thickness;
+  ASSERT_EQ(GraspVariantCount(grasp), kBoxOneHandVariants);
+  // -1 and one out of range: the framework's own choice
+  const auto contact = [&](int variant) {
+    FakeObject object(grasp.p_WO, {book});
+    object.SetRotation(grasp.R_WO);
+    Framework fw;
+    const int id = fw.NewInteraction(&rig, &object, 0.6, Arm::kRight,
+                                     Action::kGrab, 0, 0, -1, variant);
+    EXPECT_GE(id, 0) << fw.RefusalReason(id);
+    RunFor(&fw, 0.1);
+    const ContactInfo k = fw.Info(id).contacts[0];
+    rig = BuildHumanoidRig();  // back to the rest pose
+    return k;
+  };
+  const ContactInfo chosen = contact(-1);
+  for (int variant : {1, 2, 5}) {
+    grasp.variant = variant;
+    const GraspResult g = grasp.Run();
+    ASSERT_EQ(g.status, IkStatus::kOk);
+    const ContactInfo k = contact(variant);
+    EXPECT_LT(glm::length(k.p_WC - g.p_WC), 1e-9) << variant;
+    EXPECT_LT(glm::length(k.hand_long_W - g.hand_long_W), 1e-9) << variant;
+    EXPECT_LT(glm::length(k.hand_back_W - g.hand_back_W), 1e-9) << variant;
+  }
+  const ContactInfo fallback = contact(kBoxOneHandVariants);
+  EXPECT_LT(glm::length(fallback.p_WC - chosen.p_WC), 1e-12);
+  EXPECT_LT(glm::length(fallback.hand_long_W - chosen.hand_long_W), 1e-12);
 }
 
 }  // namespace

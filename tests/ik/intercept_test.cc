@@ -9,68 +9,17 @@
 #include <glm/geometric.hpp>
 
 #include "arm_ik_test_rig.h"
+#include "intercept_test_util.h"
 #include "objik/ik/catch_grip.h"
 #include "objik/ik/reach_motion.h"
 
 namespace objik::ik {
 namespace {
 
-// A right arm at the origin's shoulder (0, -0.2, 1.43), body facing +x
-// (SPEC §3 axes: right = -y, up = +z, forward = +x), palm hanging below.
-InterceptArm RightArm() {
-  InterceptArm a;
-  a.arm = Arm::kRight;
-  a.p_WS = Vec3(0, -0.2, 1.43);
-  a.reach = {a.p_WS, 0.67};
-  a.p_W_palm = Vec3(0.05, -0.22, 0.80);
-  a.axes.right = Vec3(0, -1, 0);
-  a.axes.up = Vec3(0, 0, 1);
-  a.axes.forward = Vec3(1, 0, 0);
-  a.upper_len = 0.3255;
-  a.hand_len = 0.189;
-  a.hand_thickness = 0.03;
-  return a;
-}
-
-std::vector<Primitive> Ball() {
-  Primitive p;
-  p.type = PrimitiveType::kSphere;
-  p.size = {0.037, 0, 0};
-  return {p};
-}
-
-// A noise-free fit of the drag-free flight through `p_target` at time
-// `flight_s` from `p_release` (released at t = 0), observed for 0.1 s.
-TrajectoryFit FlightThrough(const Vec3& p_release, const Vec3& p_target,
-                            double flight_s) {
-  BallisticPath path;
-  path.p0_W = p_release;
-  const Vec3 g = path.model.g_W;
-  const double dt = path.model.dt;
-  path.v0_W =
-      (p_target - p_release - 0.5 * flight_s * (flight_s + dt) * g) / flight_s;
-  ObservationWindow window(64);
-  for (int n = 0; n <= 50; ++n) {
-    Observation o;
-    o.t = n * dt;
-    o.p_WO = path.PositionAt(o.t);
-    o.has_orientation = false;
-    window.Push(o);
-  }
-  FitOptions options;
-  options.fit_orientation = false;
-  return Fit(window, options);
-}
-
-InterceptJob JobFor(const TrajectoryFit* fit, const std::vector<Primitive>* p) {
-  InterceptJob job;
-  job.fit = fit;
-  job.primitives = p;
-  job.arms[0] = RightArm();
-  job.arm_count = 1;
-  job.t_now = 0.1;
-  return job;
-}
+using testing::Ball;
+using testing::FlightThrough;
+using testing::JobFor;
+using testing::RightArm;
 
 TEST(CatchSchedule, MatchesTheObjectAtTheCatchAndRestsAtBothEnds) {
   CatchSchedule s{0.5, 0.6, 0.7};

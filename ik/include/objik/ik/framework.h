@@ -106,10 +106,15 @@ class Framework {
   // when refused (null pointers, skeleton not identified, object without
   // primitives, non-finite poses); RefusalReason tells why. An invalid
   // primitive index falls back to 0; duration [s] is the GRAB's length.
+  // `grip_variant` >= 0 takes that alternative grip (GraspJob::variant;
+  // one out of range falls back to the choice) instead of choosing the
+  // first the arm can take (GripChoiceJob): a catcher that planned its
+  // grip at the catch pose keeps it.
   int NewInteraction(Character* character, Object* object,
                      double duration = 0.6, Arm arm = Arm::kRight,
                      Action action = Action::kGrab, int primitive_index = 0,
-                     int direction = 0, int left_primitive_index = -1);
+                     int direction = 0, int left_primitive_index = -1,
+                     int grip_variant = -1);
   // Why a negative id was refused ("" for other ids).
   std::string RefusalReason(int id) const;
   // True once the hand closed on the object (stays true).

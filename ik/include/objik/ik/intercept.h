@@ -10,9 +10,14 @@
 //     brings the palm to the ready point (MinGrabDuration) and its closing
 //     phase holds the ramp and the match (ClosingGrabDuration), the ramp
 //     at the hand acceleration CatchLimits allow (MatchSchedule);
-//   * the primitive's grip (GraspJob at the predicted pose at t_c; for a
-//     sphere the catch grip of catch_grip.h) has the palm facing the
-//     incoming object (the hand's approach side) and the wrist can take it.
+//   * the primitive's grip (GraspJob at the predicted pose at t_c, any of
+//     its alternatives, GraspVariantCount; for a sphere the catch grip of
+//     catch_grip.h) has the palm facing the incoming object (the hand's
+//     approach side) and the arm can take it: the wrist angles at the
+//     rule's swivel inside the wrist range, and with the arm's hinges
+//     given, those hinges taking the hand at the swivel the framework
+//     chooses. The plan names the alternative, and the catcher hands it to
+//     NewInteraction, so the arm takes the grip that was checked.
 // No feasible candidate = refuse the throw (no attempt).
 //
 // Why a corridor and not a point: a catch counts only when the hand moves
@@ -31,6 +36,7 @@
 #include <vector>
 
 #include "objik/ik/arm_ik.h"
+#include "objik/ik/arm_output.h"
 #include "objik/ik/body_axes.h"
 #include "objik/ik/primitive.h"
 #include "objik/ik/trajectory.h"
@@ -151,6 +157,11 @@ struct WristRange {
   double twist_max_deg = 180;                        // |twist|
 };
 
+// A copy of `rig` whose wrist and shoulder hinge limits (where described)
+// are narrowed by `margin_deg` at each end (to their middle at most): the
+// hinges InterceptArm::output checks a grip against with a margin.
+ArmOutputRig NarrowedHinges(const ArmOutputRig& rig, double margin_deg);
+
 // How far wrist angles lie outside a range (0 inside) [deg].
 double WristExcessDeg(const WristRange& range, double ext_deg, double ulnar_deg,
                       double twist_deg);
@@ -170,6 +181,13 @@ struct InterceptArm {
   // joints cannot take puts the palm far off the contact).
   ArmRig rig;
   WristRange wrist;
+  // Optional (with rig): the arm's hinges as the framework drives them. A
+  // grip then counts only when the arm reaches it with the hinges taking
+  // the hand's pose at the swivel the framework would choose
+  // (ArmSwivelJob, ArmExcessDeg 0), so a planned grip is one the arm can
+  // follow; give them narrowed (NarrowedHinges) for a margin. Not owned.
+  const ArmOutputRig* output = nullptr;
+  Quat R_W_parent{1, 0, 0, 0};  // the upper arm's parent bone, world
 };
 
 // Tuning of the interception choice.
@@ -179,6 +197,7 @@ struct InterceptOptions {
   CatchLimits limits;                           // the corridor
   double min_approach_cos = -0.3;  // cos(palm normal, −incoming direction)
   double wrist_margin_deg = 5;     // wrist angles this far inside WristRange
+                                   // (the catcher narrows the hinges by it)
   double step_s = 0.01;            // spacing of the candidate catch times [s]
   double horizon_s = 1.5;          // candidates up to now + horizon [s]
 };
@@ -196,6 +215,7 @@ struct InterceptPlan {
   int arm = -1;           // index into InterceptJob::arms
   int primitive = 0;      // primitive index of the grip
   int direction = 0;      // its catch grip's direction (catch_grip.h)
+  int variant = 0;        // its GraspJob::variant
   Vec3 back_W{0.0};       // ... and back-of-hand direction (spheres)
   Vec3 hand_back_W{0.0};  // the grip's back-of-hand axis at t_catch
   CatchSchedule schedule;
