@@ -37,7 +37,8 @@ CatchGrip CatchGripOf(const Primitive& primitive, const Quat& R_WO,
 // Candidate back-of-hand directions for a sphere's catch grip: the flight
 // direction itself, then rings tilted kCatchTiltsDeg from it (so the wrist
 // can take one of them), kCatchAzimuths per ring.
-inline constexpr double kCatchTiltsDeg[] = {10, 20, 30, 40, 50, 60, 70, 80, 90, 100};
+inline constexpr double kCatchTiltsDeg[] = {10, 20, 30, 40, 50,
+                                            60, 70, 80, 90, 100};
 inline constexpr int kCatchAzimuths = 12;
 inline constexpr int kCatchNormals =
     1 + static_cast<int>(std::size(kCatchTiltsDeg)) * kCatchAzimuths;
