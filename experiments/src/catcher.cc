@@ -8,6 +8,13 @@
 #include "objik/sim/errors.h"
 
 namespace objik::exp {
+namespace {
+
+// Peak acceleration of a smoothstep over a distance d in a time T, in
+// units of d / T² (s'' = 6 − 12 u peaks at u = 0).
+constexpr double kSmoothstepAccelFactor = 6;
+
+}  // namespace
 
 const char* CatchPhaseName(CatchPhase phase) {
   switch (phase) {
@@ -229,14 +236,18 @@ ik::Vec3 Catcher::DrawIn(double t, const ik::Vec3& p_WO) const {
 
 ik::Vec3 Catcher::Lateral(double t, double sigma) const {
   const ik::CatchSchedule& c = plan_.schedule;
-  if (t >= c.match()) {
-    return ik::Vec3(0.0);
-  }
-  // the open hand's clearance shrinks to 0 over the ramp (smoothstep); a
-  // palm turned away from the flight (approach cos < 0) also stays clear of
-  // the path's part the object still has to cover, σ − t
-  const double ramp = c.match() - c.t_arm;
-  const double u = ramp > 0 ? std::clamp((t - c.t_arm) / ramp, 0.0, 1.0) : 1;
+  if (t >= c.t_catch) return ik::Vec3(0.0);
+  // the open hand's clearance shrinks to 0 (smoothstep) once the hand
+  // moves with the object, over the match window, or longer where the
+  // hand's acceleration limit needs it (a smoothstep over d in T peaks at
+  // 6 d / T²); a palm turned away from the flight (approach cos < 0) also
+  // stays clear of the path's part the object still has to cover, σ − t
+  const double span =
+      std::max(c.t_catch - c.match(),
+               std::sqrt(kSmoothstepAccelFactor * options_.lateral_m /
+                         options_.intercept.limits.max_accel_mps2));
+  const double t0 = c.t_catch - span;
+  const double u = span > 0 ? std::clamp((t - t0) / span, 0.0, 1.0) : 1;
   const double speed = glm::length(plan_.v_WO_catch);
   const double ahead =
       std::max(0.0, -plan_.approach_cos) * speed * std::max(0.0, sigma - t);

@@ -23,9 +23,11 @@
 //     object's velocity, moves with it while the fingers finish closing
 //     (t_match .. t_catch), then rides down to rest and draws the object
 //     in toward the shoulder;
-//   * before t_match the hand also runs lateral_m off the path on its
-//     back-of-hand side and closes in during the ramp, so the object enters
-//     the open hand palm first rather than running into the fingers;
+//   * the hand also runs lateral_m off the path on its back-of-hand side
+//     and closes in only once it moves with the object (over the match
+//     window, or longer where ik::CatchLimits' acceleration needs), so the
+//     object enters the open hand palm first, at the hand's speed, rather
+//     than running into the fingers along the path;
 //   * every new observation refits the flight and moves the proxy; a plan
 //     whose corridor leaves reach before the arm arrives is aborted.
 // In dynamic mode the joint drive feeds the target's velocity and
@@ -97,8 +99,10 @@ struct CatcherOptions {
   // catcher brings the ball to the body; the held grip stays reachable).
   double draw_in_share = 0.7;
   // The hand approaches the object sideways: it runs this far off the
-  // path on its back-of-hand side and closes in on the object during the
-  // ramp, so the object enters the open hand palm first [m].
+  // path on its back-of-hand side and closes in on the object only once it
+  // moves with it (the match window, longer where the hand's acceleration
+  // limit needs), so the object is not run into the fingers along the
+  // path but enters the open hand palm first [m].
   double lateral_m = 0.05;
   double draw_in_s = 0.25;
   double give_up_s = 1.5;  // after release: stop watching [s]

@@ -2,6 +2,7 @@
 // the seeded regression check against results/baseline/catch.summary.json.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <glm/geometric.hpp>
@@ -81,6 +82,51 @@ TEST(CatchTrials, HoldsTheCaughtBallInKinematicModeToo) {
   EXPECT_TRUE(r.held) << "hold error " << r.hold_err_mm_max << " mm";
   EXPECT_LT(r.hold_err_mm_max, 1e-6);
   EXPECT_TRUE(r.hold_arm_reached);
+}
+
+// The open hand keeps its side gap (lateral_m on its back-of-hand side)
+// through the ramp and closes it only once it moves with the ball, over
+// the last max(match window, √(6 lateral_m / max accel)) before the
+// closing: the ball is not run into the fingers along the path. (Before,
+// the gap closed over the ramp, while the ball still caught up with the
+// hand at up to 0.6 m/s; kinematic catches of bottles and books touched a
+// finger 40-80 ms early and were knocked away.)
+TEST(CatchTrials, ClosesTheSideGapOnlyOnceTheHandMovesWithTheBall) {
+  sim::WorldOptions options;
+  options.mode = sim::DriveMode::kKinematic;
+  std::unique_ptr<sim::World> world = sim::World::Load(
+      std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml", options);
+  const CatcherOptions catcher;
+  CatchTrials trials(world.get(), sim::ThrowOptions{}, 1, catcher,
+                     ik::IkMethod::kAnalytic);
+  double ramp_gap_min = INFINITY, ramp_gap_max = 0, last_gap = INFINITY;
+  int ramp_samples = 0;
+  const auto step = [&](sim::Stepper* s) {
+    s->Step();
+    const Catcher& c = *trials.catcher();
+    if (c.phase() != CatchPhase::kReaching) return;
+    // the proxy as this step's IK update placed it
+    const double t = s->time();
+    const ik::CatchSchedule& plan = c.plan().schedule;
+    const ik::Vec3 on_path = c.fit().Predict(plan.Sigma(t)).p_WO;
+    const double gap = glm::length(c.proxy()->Position() - on_path);
+    const double span = std::sqrt(6 * catcher.lateral_m /
+                                  catcher.intercept.limits.max_accel_mps2);
+    if (t > plan.t_arm && t < plan.t_catch - span - 1e-3) {
+      ramp_gap_min = std::min(ramp_gap_min, gap);
+      ramp_gap_max = std::max(ramp_gap_max, gap);
+      ++ramp_samples;
+    }
+    last_gap = gap;
+  };
+  const CatchTrialResult r = trials.RunNext(step);
+  EXPECT_EQ(r.object, "ball");
+  ASSERT_GT(r.approach_cos, 0);  // no extra clearance ahead of the ball
+  EXPECT_GT(ramp_samples, 10);
+  EXPECT_NEAR(ramp_gap_min, catcher.lateral_m, 1e-3);
+  EXPECT_NEAR(ramp_gap_max, catcher.lateral_m, 1e-3);
+  EXPECT_LT(last_gap, 1e-3);  // closed by the closing
+  EXPECT_TRUE(r.held);
 }
 
 // A throw run in pieces (Begin, Advance, End: the viewer's way) is the
