@@ -74,6 +74,7 @@ void AddRow(const CatchTrialResult& r, CsvTable* table) {
                  r.deflection_mm,
                  r.proxy_err_mm,
                  r.axis_err_deg,
+                 r.saturated_ms,
                  r.touch_before_ms,
                  r.touched,
                  r.hold_err_mm_max,
@@ -98,7 +99,7 @@ void AddPathRows(const CatchTrialResult& r, CsvTable* table) {
 void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
   int catchable = 0, success = 0, uncatchable = 0, false_attempts = 0;
   int attempted = 0, caught = 0;
-  std::vector<double> palm, pred, bound, reaction, rel;
+  std::vector<double> palm, pred, bound, reaction, rel, saturated;
   for (const CatchTrialResult& r : rs) {
     if (r.thrown.catchable) {
       ++catchable;
@@ -114,6 +115,7 @@ void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
     if (r.closed) palm.push_back(r.palm_err_mm);
     if (r.closed) rel.push_back(r.rel_speed_mps);
     if (r.attempted) reaction.push_back(r.reaction_ms);
+    if (std::isfinite(r.saturated_ms)) saturated.push_back(r.saturated_ms);
   }
   auto ratio = [](int a, int b) {
     return b > 0 ? static_cast<double>(a) / b : NAN;
@@ -133,6 +135,11 @@ void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
   sink->SetMetric("caught_fraction", ratio(caught, catchable));
   sink->SetMetric("intercept_err_mm_p50", Percentile(palm, 50));
   sink->SetMetric("rel_speed_mps_p95", Percentile(rel, 95));
+  // dynamic mode: the catching arm's motors at their torque limit during
+  // the GRAB, over the attempts
+  if (!saturated.empty()) {
+    sink->SetMetric("saturated_ms_p50", Percentile(saturated, 50));
+  }
 }
 
 void AddPlots(ResultSink* sink) {
@@ -210,6 +217,7 @@ class CatchExperiment final : public Experiment {
                                       "deflection_mm",
                                       "proxy_err_mm",
                                       "axis_err_deg",
+                                      "saturated_ms",
                                       "touch_before_ms",
                                       "touched",
                                       "hold_err_mm_max",

@@ -1,8 +1,10 @@
 // One throw of `objik run catch` (catch_trial.h).
 #include "catch_trial.h"
 
+#include <algorithm>
 #include <cmath>
 #include <glm/geometric.hpp>
+#include <vector>
 
 #include "objik/sim/mj_math.h"
 
@@ -18,9 +20,15 @@ struct CatchTrials::Judge {
   double hold_err_max_m = 0;
   double t_touch = NAN;   // first contact of the object with the character
   double t_closed = NAN;  // the closing
+  std::vector<int> arm_motors;  // the catching arm's (once it reaches)
+  int saturated_steps = 0;      // steps with one of them at its limit
 };
 
 namespace {
+
+// A control this close to an end of its range (share of the range) is at
+// its limit (TrackTarget clamps to the range).
+constexpr double kAtLimit = 1e-6;
 
 // World linear velocity of a free body's origin and its angular velocity.
 void FreeVelocity(const sim::Scene& scene, int body, ik::Vec3* v_W,
@@ -59,6 +67,43 @@ sim::ThrowOptions LabelledFor(sim::World* world, sim::ThrowOptions throws,
   throws.has_palms = true;
   throws.p_W_palm = {probe.Palm(0), probe.Palm(1)};
   return throws;
+}
+
+// The motors driving an arm's joints from its upper arm's parent (the
+// shoulder girdle) to its hand, fingers excluded.
+std::vector<int> ArmMotors(sim::World& world, const ik::ArmOutputRig& rig) {
+  const mjModel* m = world.scene().model();
+  const sim::MujocoCharacter& c = *world.characters()[0];
+  std::vector<int> bodies{c.BodyOf(c.Parent(rig.bones.upper_arm))};
+  for (const ik::ArmSlot& slot : rig.slots) {
+    if (slot.group != ik::kGroupFingers) bodies.push_back(c.BodyOf(slot.bone));
+  }
+  std::vector<int> motors;
+  for (int a = 0; a < m->nu; ++a) {
+    if (m->actuator_trntype[a] != mjTRN_JOINT || !m->actuator_ctrllimited[a]) {
+      continue;
+    }
+    const int body = m->jnt_bodyid[m->actuator_trnid[2 * a]];
+    if (std::find(bodies.begin(), bodies.end(), body) != bodies.end()) {
+      motors.push_back(a);
+    }
+  }
+  return motors;
+}
+
+// Whether one of `motors` is at its control limit.
+bool AnySaturated(const sim::Scene& scene, const std::vector<int>& motors) {
+  const mjModel* m = scene.model();
+  const mjData* d = scene.data();
+  for (int a : motors) {
+    const double lo = m->actuator_ctrlrange[2 * a];
+    const double hi = m->actuator_ctrlrange[2 * a + 1];
+    if (d->ctrl[a] <= lo + kAtLimit * (hi - lo) ||
+        d->ctrl[a] >= hi - kAtLimit * (hi - lo)) {
+      return true;
+    }
+  }
+  return false;
 }
 
 }  // namespace
@@ -208,6 +253,16 @@ void CatchTrials::OnIk(double dt) {
     judge.palm_prev = judge.palm;
     if (!info.contacts.empty()) judge.palm = info.contacts[0].p_W_palm;
   }
+  if (phase == CatchPhase::kReaching &&
+      world_->characters()[0]->mode() == sim::DriveMode::kDynamic) {
+    if (judge.arm_motors.empty()) {
+      judge.arm_motors =
+          ArmMotors(*world_, catcher_->rig(catcher_->plan().arm));
+    }
+    if (AnySaturated(world_->scene(), judge.arm_motors)) {
+      ++judge.saturated_steps;
+    }
+  }
   if (std::isnan(judge.t_touch) &&
       (phase == CatchPhase::kReaching || phase == CatchPhase::kClosed ||
        phase == CatchPhase::kWatching)) {
@@ -292,6 +347,9 @@ CatchTrialResult CatchTrials::End() {
     r.touch_before_ms = 1e3 * (t_ref - judge.t_touch);
   }
   if (r.attempted) {
+    if (world_->characters()[0]->mode() == sim::DriveMode::kDynamic) {
+      r.saturated_ms = 1e3 * judge.saturated_steps * judge.dt;
+    }
     const ik::InterceptPlan& plan = catcher_->plan();
     r.reaction_ms = 1e3 * (catcher_->commit_time() - t_release_);
     r.catch_after_s = plan.schedule.t_catch - t_release_;

@@ -57,11 +57,15 @@ struct CatchTrialResult {
   double palm_err_mm = NAN;            // palm vs object contact at the closing
   double rel_speed_mps = NAN;          // palm vs object velocity at the closing
   double rel_speed_contact_mps = NAN;  // vs the contact point's velocity
-  double deflection_mm = NAN;      // object off its free flight at the closing
-                                   // (it touched the hand or arm before)
-  double proxy_err_mm = NAN;       // palm vs the proxy's contact at the closing
-                                   // (the arm's own tracking error)
-  double axis_err_deg = NAN;       // hand axes vs the proxy's contact frame
+  double deflection_mm = NAN;  // object off its free flight at the closing
+                               // (it touched the hand or arm before)
+  double proxy_err_mm = NAN;   // palm vs the proxy's contact at the closing
+                               // (the arm's own tracking error)
+  double axis_err_deg = NAN;   // hand axes vs the proxy's contact frame
+  // Dynamic mode: how long a motor of the catching arm (the shoulder
+  // girdle to the wrist) was at its torque limit during the GRAB, up to
+  // the closing [ms] (NaN in kinematic mode or without an attempt).
+  double saturated_ms = NAN;
   double touch_before_ms = NAN;    // the object first touched the character
                                    // this long before the closing (or the end)
   std::string touched;             // the character body it touched first

@@ -154,6 +154,8 @@ class Catcher {
 
   // The palm point of arm 0 (right) or 1 (left) now [m].
   ik::Vec3 Palm(int arm) const;
+  // The output rig of arm 0 (right) or 1 (left).
+  const ik::ArmOutputRig& rig(int arm) const { return rigs_[arm]; }
 
   CatchPhase phase() const { return phase_; }
   bool attempted() const { return proxy_id_ >= 0; }

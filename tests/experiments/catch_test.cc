@@ -59,6 +59,10 @@ TEST(CatchTrials, CatchesAndHoldsABallInDynamicMode) {
   EXPECT_TRUE(r.caught) << "palm " << r.palm_err_mm << " mm, rel speed "
                         << r.rel_speed_mps << " m/s";
   EXPECT_TRUE(r.held);
+  // the ramp to the ball's speed asks the shoulder for more than its
+  // motors give for a few steps (catch.csv's saturated_ms)
+  EXPECT_GT(r.saturated_ms, 0);
+  EXPECT_LT(r.saturated_ms, 1e3 * r.grab_s);
   const CatchTrialResult miss = trials.RunNext(step);
   EXPECT_FALSE(miss.thrown.catchable);
   EXPECT_FALSE(miss.attempted);  // no false attempt
@@ -79,6 +83,7 @@ TEST(CatchTrials, HoldsTheCaughtBallInKinematicModeToo) {
   EXPECT_EQ(r.object, "ball");
   ASSERT_TRUE(r.caught) << "palm " << r.palm_err_mm << " mm";
   EXPECT_LT(r.palm_err_mm, 1e-6);  // kinematic: exact
+  EXPECT_TRUE(std::isnan(r.saturated_ms));  // no motors drive the arm
   EXPECT_TRUE(r.held) << "hold error " << r.hold_err_mm_max << " mm";
   EXPECT_LT(r.hold_err_mm_max, 1e-6);
   EXPECT_TRUE(r.hold_arm_reached);
