@@ -18,31 +18,17 @@ constexpr double kRefused_deg = 1e9;
 // Excess of a grip whose wrist target the arm cannot reach [deg].
 constexpr double kUnreached_deg = 180;
 
-// One catch grip: a primitive, its catch normal (spheres) or thumb
-// direction (cylinders), and an alternative.
-struct Candidate {
-  int primitive = 0;
-  Vec3 normal{0.0};
-  int direction = 0;
-  int variant = 0;
-};
-
-// The arm solved for a grip as the framework solves it (ArmSwivelJob over
-// the arm's hinges): its ArmExcessDeg.
-double HingeExcess(const InterceptArm& a, const GraspResult& g) {
-  ArmSwivelJob job;
-  job.arm.arm = a.arm;
-  job.arm.axes = a.axes;
-  job.arm.p_WS = a.p_WS;
-  job.arm.p_WT = g.p_WT;
-  job.arm.hand_long_W = g.hand_long_W;
-  job.arm.hand_back_W = g.hand_back_W;
-  job.arm.rig = a.rig;
-  job.output = a.output;
-  job.R_W_parent = a.R_W_parent;
-  const ArmSwivelResult r = job.Run();
-  if (r.ik.status != IkStatus::kOk || !r.ik.reached) return kUnreached_deg;
-  return r.excess_deg;
+// The analytic arm job of one arm for a grip (its wrist target and axes).
+ArmIkJob ArmJobFor(const InterceptArm& a, const GraspResult& g) {
+  ArmIkJob job;
+  job.arm = a.arm;
+  job.axes = a.axes;
+  job.p_WS = a.p_WS;
+  job.p_WT = g.p_WT;
+  job.hand_long_W = g.hand_long_W;
+  job.hand_back_W = g.hand_back_W;
+  job.rig = a.rig;
+  return job;
 }
 
 // Wrist angles of the grip at the rule's swivel beyond the arm's range
@@ -55,15 +41,7 @@ double RangeExcess(const InterceptArm& a, double margin_deg,
   range.ulnar_min_deg += margin_deg;
   range.ulnar_max_deg -= margin_deg;
   range.twist_max_deg -= margin_deg;
-  ArmIkJob ik;
-  ik.arm = a.arm;
-  ik.axes = a.axes;
-  ik.p_WS = a.p_WS;
-  ik.p_WT = g.p_WT;
-  ik.hand_long_W = g.hand_long_W;
-  ik.hand_back_W = g.hand_back_W;
-  ik.rig = a.rig;
-  const ArmIkResult r = ik.Run();
+  const ArmIkResult r = ArmJobFor(a, g).Run();
   if (r.status != IkStatus::kOk || !r.reached) return kUnreached_deg;
   return WristExcessDeg(range, r.wrist_ext_deg, r.wrist_ulnar_deg,
                         r.wrist_twist_deg);
@@ -80,13 +58,37 @@ double GripExcess(const InterceptArm& a, double margin_deg,
   return HingeExcess(a, g);
 }
 
+// One catch grip (CatchGraspJob's arguments).
+struct Candidate {
+  int primitive = 0;
+  Vec3 normal{0.0};
+  int direction = 0;
+  int variant = 0;
+};
+
 // The candidate's grasp of the object in state `s` and its excess.
 GraspResult Grasp(const InterceptJob& job, const InterceptArm& a,
                   const Candidate& c, const TrajectoryState& s,
                   double* excess) {
-  const Primitive& p = (*job.primitives)[c.primitive];
-  CatchGrip grip = CatchGripOf(p, glm::normalize(s.q_WO), c.normal);
-  if (p.type == PrimitiveType::kCylinder) grip.direction = c.direction;
+  const GraspJob g =
+      CatchGraspJob(job, a, c.primitive, c.normal, c.direction, c.variant, s);
+  *excess = kRefused_deg;
+  if (c.variant >= GraspVariantCount(g)) return GraspResult{};
+  const GraspResult r = g.Run();
+  if (r.status == IkStatus::kOk) {
+    *excess = GripExcess(a, job.options.wrist_margin_deg, r);
+  }
+  return r;
+}
+
+}  // namespace
+
+GraspJob CatchGraspJob(const InterceptJob& job, const InterceptArm& a,
+                       int primitive, const Vec3& normal, int direction,
+                       int variant, const TrajectoryState& s) {
+  const Primitive& p = (*job.primitives)[primitive];
+  CatchGrip grip = CatchGripOf(p, glm::normalize(s.q_WO), normal);
+  if (p.type == PrimitiveType::kCylinder) grip.direction = direction;
   GraspJob g;
   g.primitive = grip.primitive;
   g.direction = grip.direction;
@@ -98,17 +100,19 @@ GraspResult Grasp(const InterceptJob& job, const InterceptArm& a,
   g.upper_len = a.upper_len;
   g.hand_len = a.hand_len;
   g.hand_thickness = a.hand_thickness;
-  g.variant = c.variant;
-  *excess = kRefused_deg;
-  if (c.variant >= GraspVariantCount(g)) return GraspResult{};
-  const GraspResult r = g.Run();
-  if (r.status == IkStatus::kOk) {
-    *excess = GripExcess(a, job.options.wrist_margin_deg, r);
-  }
-  return r;
+  g.variant = variant;
+  return g;
 }
 
-}  // namespace
+double HingeExcess(const InterceptArm& a, const GraspResult& g) {
+  ArmSwivelJob job;
+  job.arm = ArmJobFor(a, g);
+  job.output = a.output;
+  job.R_W_parent = a.R_W_parent;
+  const ArmSwivelResult r = job.Run();
+  if (r.ik.status != IkStatus::kOk || !r.ik.reached) return kUnreached_deg;
+  return r.excess_deg;
+}
 
 bool BestGrip(const InterceptJob& job, const InterceptArm& a,
               const TrajectoryState& s, InterceptPlan* plan) {

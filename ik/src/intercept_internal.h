@@ -2,6 +2,7 @@
 #ifndef OBJIK_IK_INTERCEPT_INTERNAL_H_
 #define OBJIK_IK_INTERCEPT_INTERNAL_H_
 
+#include "objik/ik/grasp.h"
 #include "objik/ik/intercept.h"
 
 namespace objik::ik::internal {
@@ -18,6 +19,18 @@ namespace objik::ik::internal {
 // taken (plan->wrist_excess_deg: the smallest excess seen).
 bool BestGrip(const InterceptJob& job, const InterceptArm& arm,
               const TrajectoryState& at_catch, InterceptPlan* plan);
+
+// The grasp of one catch grip of the object in state `s`: the primitive's
+// catch grip (CatchGripOf with the catch normal `normal`; a cylinder's
+// thumb `direction`) and the alternative `variant`, for `arm`.
+GraspJob CatchGraspJob(const InterceptJob& job, const InterceptArm& arm,
+                       int primitive, const Vec3& normal, int direction,
+                       int variant, const TrajectoryState& s);
+
+// How far the arm's hinges (arm.output, not null) are from taking the grip
+// at the swivel the framework chooses (ArmSwivelJob: ArmExcessDeg) [deg];
+// 180 when the arm cannot reach the wrist target.
+double HingeExcess(const InterceptArm& arm, const GraspResult& grasp);
 
 }  // namespace objik::ik::internal
 

@@ -57,6 +57,31 @@ FakeObject Ball(Vec3 p = {0.33, -0.25, 1.2}) {
   return FakeObject(p, {Sphere(0.04)});
 }
 
+// A one-hand box (a small book).
+Primitive SmallBook() {
+  Primitive p;
+  p.type = PrimitiveType::kBox;
+  p.size = {0.1, 0.07, 0.015};
+  return p;
+}
+
+// The right arm's grasp of `primitive` on `object` as the rig stands now.
+GraspJob RightGrasp(const FakeCharacter& rig, const Skeleton& sk,
+                    const Primitive& primitive, const FakeObject& object) {
+  const ArmBones& arm = sk.arms[ArmIndex(Arm::kRight)];
+  GraspJob g;
+  g.primitive = primitive;
+  g.p_WO = object.Position();
+  g.R_WO = object.Rotation();
+  g.arm = Arm::kRight;
+  g.axes = CurrentBodyAxes(sk, rig);
+  g.p_WS = rig.BonePosition(arm.upper_arm);
+  g.upper_len = arm.rig.upper_len;
+  g.hand_len = arm.rig.hand_len;
+  g.hand_thickness = arm.rig.hand_thickness;
+  return g;
+}
+
 void RunFor(Framework* fw, double seconds) {
   for (int i = 0; i < std::lround(seconds / kDt); ++i) fw->Update(kDt);
 }
@@ -318,9 +343,7 @@ TEST(Framework, GrabTakesTheGripTheWristCanTake) {
   const Skeleton sk = IdentifySkeleton(rig);
   ASSERT_TRUE(sk.ok) << sk.reason;
   const ArmBones& arm = sk.arms[ArmIndex(Arm::kRight)];
-  Primitive book;
-  book.type = PrimitiveType::kBox;
-  book.size = {0.1, 0.07, 0.015};
+  const Primitive book = SmallBook();
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
   int checked = 0;
@@ -332,15 +355,7 @@ TEST(Framework, GrabTakesTheGripTheWristCanTake) {
     object.SetRotation(glm::angleAxis(
         3.0 * u(rng), glm::normalize(Vec3(u(rng), u(rng), u(rng)))));
     GripChoiceJob choice;
-    choice.grasp.primitive = book;
-    choice.grasp.p_WO = object.Position();
-    choice.grasp.R_WO = object.Rotation();
-    choice.grasp.arm = Arm::kRight;
-    choice.grasp.axes = CurrentBodyAxes(sk, rig);
-    choice.grasp.p_WS = rig.BonePosition(arm.upper_arm);
-    choice.grasp.upper_len = arm.rig.upper_len;
-    choice.grasp.hand_len = arm.rig.hand_len;
-    choice.grasp.hand_thickness = arm.rig.hand_thickness;
+    choice.grasp = RightGrasp(rig, sk, book, object);
     choice.arm.arm = Arm::kRight;
     choice.arm.axes = choice.grasp.axes;
     choice.arm.p_WS = choice.grasp.p_WS;
@@ -366,24 +381,19 @@ TEST(Framework, GrabTakesTheGripTheWristCanTake) {
   EXPECT_EQ(checked, 3);  // such placements exist
 }
 
+// A GRAB given an alternative grip (NewInteraction's grip_variant, as the
+// catcher gives the one it checked) takes that grip; one out of range
+// falls back to the framework's own choice.
 TEST(Framework, GrabTakesTheGripItIsGiven) {
   FakeCharacter rig = BuildHumanoidRig();
   const Skeleton sk = IdentifySkeleton(rig);
   ASSERT_TRUE(sk.ok) << sk.reason;
   const ArmBones& arm = sk.arms[ArmIndex(Arm::kRight)];
-  Primitive book;
-  book.type = PrimitiveType::kBox;
-  book.size = {0.1, 0.07, 0.015};
-  GraspJob grasp;
-  grasp.primitive = book;
-  grasp.p_WO = rig.BonePosition(arm.upper_arm) + Vec3(0.35, 0.05, -0.2);
-  grasp.R_WO = glm::angleAxis(0.4, glm::normalize(Vec3(1, 2, 3)));
-  grasp.arm = Arm::kRight;
-  grasp.axes = CurrentBodyAxes(sk, rig);
-  grasp.p_WS = rig.BonePosition(arm.upper_arm);
-  grasp.upper_len = arm.rig.upper_len;
-  grasp.hand_len = arm.rig.hand_len;
-  grasp.hand_thickness = arm.rig.hand_thickness;
+  const Primitive book = SmallBook();
+  FakeObject placed(rig.BonePosition(arm.upper_arm) + Vec3(0.35, 0.05, -0.2),
+                    {book});
+  placed.SetRotation(glm::angleAxis(0.4, glm::normalize(Vec3(1, 2, 3))));
+  GraspJob grasp = RightGrasp(rig, sk, book, placed);
   ASSERT_EQ(GraspVariantCount(grasp), kBoxOneHandVariants);
   // -1 and one out of range: the framework's own choice
   const auto contact = [&](int variant) {

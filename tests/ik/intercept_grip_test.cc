@@ -4,14 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <glm/geometric.hpp>
 #include <random>
 #include <vector>
-#include <glm/geometric.hpp>
 
+#include "intercept_internal.h"
 #include "intercept_test_util.h"
-#include "objik/ik/arm_swivel.h"
-#include "objik/ik/catch_grip.h"
-#include "objik/ik/grasp.h"
 #include "objik/ik/intercept.h"
 #include "wrist_rig.h"
 
@@ -50,40 +48,19 @@ TrajectoryFit ThrowAt(const InterceptArm& a) {
                        1.0);
 }
 
-// How far the arm's hinges are from taking the plan's grip (ArmSwivelJob).
+// How far the arm's hinges are from taking the plan's grip at the catch
+// (the arm's output set to `hinges`).
 double PlannedGripExcess(const InterceptJob& job, const InterceptPlan& plan,
                          const ArmOutputRig* hinges) {
-  const InterceptArm& a = job.arms[plan.arm];
+  InterceptArm a = job.arms[plan.arm];
+  a.output = hinges;
   const TrajectoryState s = job.fit->Predict(plan.schedule.t_catch);
-  const CatchGrip grip = CatchGripOf((*job.primitives)[plan.primitive],
-                                     glm::normalize(s.q_WO), plan.back_W);
-  GraspJob g;
-  g.primitive = grip.primitive;
-  g.direction = plan.direction;
-  g.variant = plan.variant;
-  g.p_WO = s.p_WO;
-  g.R_WO = glm::normalize(s.q_WO);
-  g.arm = a.arm;
-  g.axes = a.axes;
-  g.p_WS = a.p_WS;
-  g.upper_len = a.upper_len;
-  g.hand_len = a.hand_len;
-  g.hand_thickness = a.hand_thickness;
-  const GraspResult r = g.Run();
-  EXPECT_EQ(r.status, IkStatus::kOk);
-  ArmSwivelJob arm;
-  arm.arm.arm = a.arm;
-  arm.arm.axes = a.axes;
-  arm.arm.p_WS = a.p_WS;
-  arm.arm.p_WT = r.p_WT;
-  arm.arm.hand_long_W = r.hand_long_W;
-  arm.arm.hand_back_W = r.hand_back_W;
-  arm.arm.rig = a.rig;
-  arm.output = hinges;
-  arm.R_W_parent = a.R_W_parent;
-  const ArmSwivelResult solved = arm.Run();
-  EXPECT_TRUE(solved.ik.reached);
-  return solved.excess_deg;
+  const GraspResult g =
+      internal::CatchGraspJob(job, a, plan.primitive, plan.back_W,
+                              plan.direction, plan.variant, s)
+          .Run();
+  EXPECT_EQ(g.status, IkStatus::kOk);
+  return internal::HingeExcess(a, g);  // 180 when not reached
 }
 
 TEST(NarrowedHinges, NarrowsEachDescribedHingeToItsMiddleAtMost) {
