@@ -20,7 +20,9 @@ int MotorOf(const mjModel* m, int joint) {
 
 }  // namespace
 
-JointControls::JointControls(const mjModel* m, int first_body, int last_body) {
+JointControls::JointControls(const mjModel* m, int first_body, int last_body)
+    : first_body_(first_body),
+      body_scale_(std::max(last_body - first_body + 1, 0), 1.0) {
   for (int j = 0; j < m->njnt; ++j) {
     const int body = m->jnt_bodyid[j];
     if (body < first_body || body > last_body) continue;
@@ -82,6 +84,58 @@ void JointControls::UpdateReference(const mjModel* m, const mjData* d,
   history_ = std::min(history_ + 1, 2);
 }
 
+double JointControls::FixedTorque(const mjModel* m, const mjData* d,
+                                  size_t i) const {
+  const int dof = driven_dofs_[i];
+  const int joint = m->dof_jntid[dof];
+  double torque = d->qfrc_bias[dof] + m->dof_damping[dof] * d->qvel[dof];
+  if (m->jnt_type[joint] == mjJNT_HINGE || m->jnt_type[joint] == mjJNT_SLIDE) {
+    const int adr = m->jnt_qposadr[joint];
+    torque += m->jnt_stiffness[joint] * (d->qpos[adr] - m->qpos_spring[adr]);
+  }
+  return torque;
+}
+
+void JointControls::ScaleToTorqueLimits(const mjModel* m, const mjData* d,
+                                        double* acc, double* scratch) {
+  const double h = m->opt.timestep;
+  std::fill(body_scale_.begin(), body_scale_.end(), 1.0);
+  bool scaled = false;
+  for (size_t i = 0; i < driven_dofs_.size(); ++i) {
+    const int motor = actuator_[i];
+    if (motor < 0 || !m->actuator_ctrllimited[motor]) continue;
+    const int dof = driven_dofs_[i];
+    // torque = fixed + s · scaled; the largest s in [0, 1] within limits
+    const double fixed = FixedTorque(m, d, i);
+    const double scaled_part =
+        scratch[dof] + m->dof_damping[dof] * h * acc[dof];
+    const double lo = gain_[i] * m->actuator_ctrlrange[2 * motor];
+    const double hi = gain_[i] * m->actuator_ctrlrange[2 * motor + 1];
+    if (!(fixed >= std::min(lo, hi) && fixed <= std::max(lo, hi))) continue;
+    const double total = fixed + scaled_part;
+    double s = 1;
+    if (total > std::max(lo, hi)) s = (std::max(lo, hi) - fixed) / scaled_part;
+    if (total < std::min(lo, hi)) s = (std::min(lo, hi) - fixed) / scaled_part;
+    if (s >= 1) continue;
+    double& b = body_scale_[m->dof_bodyid[dof] - first_body_];
+    b = std::min(b, std::max(s, 0.0));
+    scaled = true;
+  }
+  if (!scaled) return;
+  // bodies come after their parents: a subtree takes its root's factor
+  for (size_t k = 0; k < body_scale_.size(); ++k) {
+    const int parent = m->body_parentid[first_body_ + static_cast<int>(k)];
+    if (parent >= first_body_ && parent < first_body_ + static_cast<int>(k)) {
+      body_scale_[k] =
+          std::min(body_scale_[k], body_scale_[parent - first_body_]);
+    }
+  }
+  for (int dof : driven_dofs_) {
+    acc[dof] *= body_scale_[m->dof_bodyid[dof] - first_body_];
+  }
+  mj_mulM(m, d, scratch, acc);
+}
+
 void JointControls::TrackTarget(const mjModel* m, mjData* d,
                                 const double* target_qpos, double kp, double kd,
                                 double* scratch, double* acc) {
@@ -98,18 +152,12 @@ void JointControls::TrackTarget(const mjModel* m, mjData* d,
   // away; Euler treats joint damping D implicitly, (M + hD) qacc = f, so the
   // damping terms are h D acc + D qvel
   mj_mulM(m, d, scratch, acc);
+  ScaleToTorqueLimits(m, d, acc, scratch);
   const double h = m->opt.timestep;
   for (size_t i = 0; i < driven_dofs_.size(); ++i) {
     const int dof = driven_dofs_[i];
-    const int joint = m->dof_jntid[dof];
-    const double damping = m->dof_damping[dof];
-    double torque = scratch[dof] + d->qfrc_bias[dof] +
-                    damping * (h * acc[dof] + d->qvel[dof]);
-    if (m->jnt_type[joint] == mjJNT_HINGE ||
-        m->jnt_type[joint] == mjJNT_SLIDE) {
-      const int adr = m->jnt_qposadr[joint];
-      torque += m->jnt_stiffness[joint] * (d->qpos[adr] - m->qpos_spring[adr]);
-    }
+    const double torque = scratch[dof] + m->dof_damping[dof] * h * acc[dof] +
+                          FixedTorque(m, d, i);
     const int motor = actuator_[i];
     if (motor < 0) {
       d->qfrc_applied[dof] = torque;

@@ -1,12 +1,13 @@
 // The computed-torque drive (joint_controls.h): a moving target is followed
 // without the PD's velocity lag 2ζ/ω, thanks to the feed-forward of the
 // target's velocity and acceleration, also at a catching arm's speed; a gap
-// in time drops the history.
+// in time drops the history; a motor at its limit slows its subtree.
 #include "objik/sim/joint_controls.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 #include "mujoco_fixture.h"
@@ -86,6 +87,73 @@ TEST_F(MujocoTest, ForgetsTheTargetHistoryAfterAReset) {
                        scratch.data(), acc.data());
   EXPECT_EQ(acc[0], 0.0);
   EXPECT_EQ(d->ctrl[0], 0.0);
+}
+
+// Two hinges in series (a shoulder and an elbow) without gravity; the
+// motors' ranges are the test's parameters.
+std::string TwoHinges(double shoulder_limit, double elbow_limit) {
+  return R"(
+<mujoco>
+  <compiler autolimits="true"/>
+  <option timestep="0.002" gravity="0 0 0"/>
+  <worldbody>
+    <body name="upper">
+      <joint name="s" type="hinge" axis="0 0 1"/>
+      <geom type="capsule" fromto="0 0 0 0.3 0 0" size="0.03" mass="2"/>
+      <body name="fore" pos="0.3 0 0">
+        <joint name="e" type="hinge" axis="0 0 1"/>
+        <geom type="capsule" fromto="0 0 0 0.25 0 0" size="0.025" mass="1"/>
+      </body>
+    </body>
+  </worldbody>
+  <actuator>
+    <motor name="s" joint="s" ctrlrange="-)" +
+         std::to_string(shoulder_limit) + " " + std::to_string(shoulder_limit) +
+         R"("/>
+    <motor name="e" joint="e" ctrlrange="-)" +
+         std::to_string(elbow_limit) + " " + std::to_string(elbow_limit) +
+         R"("/>
+  </actuator>
+</mujoco>)";
+}
+
+// One drive step from rest toward (1, 0.5) rad: the PD asks kp · (1, 0.5).
+void StepToward(const mjModel* m, mjData* d, std::vector<double>* acc) {
+  JointControls controls(m, 1, 2);
+  std::vector<double> target{1.0, 0.5}, scratch(m->nv);
+  acc->assign(m->nv, 0.0);
+  mj_step1(m, d);
+  controls.TrackTarget(m, d, target.data(), kOmega * kOmega, 2 * kOmega,
+                       scratch.data(), acc->data());
+}
+
+TEST_F(MujocoTest, ASaturatingShoulderSlowsTheArmBelowItAlongItsPath) {
+  const std::string xml = TwoHinges(1, 1000);
+  Scene& scene = Load(xml);
+  const mjModel* m = scene.model();
+  mjData* d = scene.data();
+  std::vector<double> acc;
+  StepToward(m, d, &acc);
+  const double kp = kOmega * kOmega;
+  // both joints slowed by one factor: the arm keeps its joint-space path
+  EXPECT_LT(acc[0], kp);
+  EXPECT_GT(acc[0], 0);
+  EXPECT_NEAR(acc[1] / acc[0], 0.5, 1e-12);
+  // the shoulder's motor at its limit, not beyond
+  EXPECT_NEAR(d->ctrl[0], 1, 1e-9);
+}
+
+TEST_F(MujocoTest, ASaturatingElbowSlowsOnlyItself) {
+  const std::string xml = TwoHinges(1000, 0.01);
+  Scene& scene = Load(xml);
+  const mjModel* m = scene.model();
+  mjData* d = scene.data();
+  std::vector<double> acc;
+  StepToward(m, d, &acc);
+  const double kp = kOmega * kOmega;
+  EXPECT_DOUBLE_EQ(acc[0], kp);  // the shoulder as asked
+  EXPECT_LT(acc[1], 0.5 * kp);
+  EXPECT_NEAR(d->ctrl[1], 0.01, 1e-9);
 }
 
 }  // namespace

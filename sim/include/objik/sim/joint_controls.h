@@ -47,6 +47,12 @@ class JointControls {
   // gap in d->time such as a reset). torque = M·acc + qfrc_bias (+ joint
   // springs and the damping Euler applies implicitly, so qacc = acc
   // exactly), written to the motors (clamped to ctrlrange) or qfrc_applied.
+  // Where a motor would pass its limit, the desired accelerations of its
+  // body's subtree (the motor's own dof and every dof below it) are scaled
+  // down together to the largest factor that keeps that motor within, the
+  // smallest factor of any ancestor winning: a saturating shoulder slows
+  // the whole arm along its path instead of bending it off that path, and
+  // a finger pressing on a held object slows only that finger.
   // Call between mj_step1 and mj_step2. `scratch` and `acc` are nv-sized
   // work arrays.
   void TrackTarget(const mjModel* m, mjData* d, const double* target_qpos,
@@ -58,11 +64,21 @@ class JointControls {
   // v_ref, a_ref of the driven dofs from this step's target (history_).
   void UpdateReference(const mjModel* m, const mjData* d,
                        const double* target_qpos, double* scratch);
+  // The torque of driven dof i that does not scale with its acceleration
+  // (bias, damping of the velocity, joint spring).
+  double FixedTorque(const mjModel* m, const mjData* d, size_t i) const;
+  // Scales the desired accelerations `acc` (nv) of every subtree whose
+  // root motor would pass its limit by the largest factor that keeps it
+  // within (scratch = M acc on entry and on return).
+  void ScaleToTorqueLimits(const mjModel* m, const mjData* d, double* acc,
+                           double* scratch);
 
-  std::vector<int> all_dofs_;     // every dof of the range
-  std::vector<int> driven_dofs_;  // all but free-joint dofs
-  std::vector<int> actuator_;     // per driven dof: motor id or -1
-  std::vector<double> gain_;      // per driven dof: force per unit ctrl
+  std::vector<int> all_dofs_;       // every dof of the range
+  std::vector<int> driven_dofs_;    // all but free-joint dofs
+  std::vector<int> actuator_;       // per driven dof: motor id or -1
+  std::vector<double> gain_;        // per driven dof: force per unit ctrl
+  int first_body_ = 0;              // the range's bodies
+  std::vector<double> body_scale_;  // per body of the range (work array)
   // reference history
   std::vector<double> prev_target_;  // (nq) target of the previous call
   std::vector<double> ref_vel_;      // per driven dof: v_ref [rad/s]
