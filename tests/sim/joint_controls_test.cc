@@ -117,43 +117,43 @@ std::string TwoHinges(double shoulder_limit, double elbow_limit) {
 </mujoco>)";
 }
 
-// One drive step from rest toward (1, 0.5) rad: the PD asks kp · (1, 0.5).
-void StepToward(const mjModel* m, mjData* d, std::vector<double>* acc) {
-  JointControls controls(m, 1, 2);
-  std::vector<double> target{1.0, 0.5}, scratch(m->nv);
-  acc->assign(m->nv, 0.0);
-  mj_step1(m, d);
-  controls.TrackTarget(m, d, target.data(), kOmega * kOmega, 2 * kOmega,
-                       scratch.data(), acc->data());
-}
+// One drive step of the two hinges from rest toward (1, 0.5) rad, where
+// the PD asks kp · (1, 0.5): the accelerations asked and the controls.
+class SaturationTest : public MujocoTest {
+ protected:
+  void StepToward(double shoulder_limit, double elbow_limit) {
+    const std::string xml = TwoHinges(shoulder_limit, elbow_limit);
+    Scene& scene = Load(xml);
+    const mjModel* m = scene.model();
+    mjData* d = scene.data();
+    JointControls controls(m, 1, 2);
+    std::vector<double> target{1.0, 0.5}, scratch(m->nv);
+    acc_.assign(m->nv, 0.0);
+    mj_step1(m, d);
+    controls.TrackTarget(m, d, target.data(), kp_, 2 * kOmega, scratch.data(),
+                         acc_.data());
+    ctrl_.assign(d->ctrl, d->ctrl + m->nu);
+  }
 
-TEST_F(MujocoTest, ASaturatingShoulderSlowsTheArmBelowItAlongItsPath) {
-  const std::string xml = TwoHinges(1, 1000);
-  Scene& scene = Load(xml);
-  const mjModel* m = scene.model();
-  mjData* d = scene.data();
-  std::vector<double> acc;
-  StepToward(m, d, &acc);
-  const double kp = kOmega * kOmega;
+  const double kp_ = kOmega * kOmega;
+  std::vector<double> acc_, ctrl_;
+};
+
+TEST_F(SaturationTest, ASaturatingShoulderSlowsTheArmBelowItAlongItsPath) {
+  StepToward(1, 1000);
   // both joints slowed by one factor: the arm keeps its joint-space path
-  EXPECT_LT(acc[0], kp);
-  EXPECT_GT(acc[0], 0);
-  EXPECT_NEAR(acc[1] / acc[0], 0.5, 1e-12);
+  EXPECT_LT(acc_[0], kp_);
+  EXPECT_GT(acc_[0], 0);
+  EXPECT_NEAR(acc_[1] / acc_[0], 0.5, 1e-12);
   // the shoulder's motor at its limit, not beyond
-  EXPECT_NEAR(d->ctrl[0], 1, 1e-9);
+  EXPECT_NEAR(ctrl_[0], 1, 1e-9);
 }
 
-TEST_F(MujocoTest, ASaturatingElbowSlowsOnlyItself) {
-  const std::string xml = TwoHinges(1000, 0.01);
-  Scene& scene = Load(xml);
-  const mjModel* m = scene.model();
-  mjData* d = scene.data();
-  std::vector<double> acc;
-  StepToward(m, d, &acc);
-  const double kp = kOmega * kOmega;
-  EXPECT_DOUBLE_EQ(acc[0], kp);  // the shoulder as asked
-  EXPECT_LT(acc[1], 0.5 * kp);
-  EXPECT_NEAR(d->ctrl[1], 0.01, 1e-9);
+TEST_F(SaturationTest, ASaturatingElbowSlowsOnlyItself) {
+  StepToward(1000, 0.01);
+  EXPECT_DOUBLE_EQ(acc_[0], kp_);  // the shoulder as asked
+  EXPECT_LT(acc_[1], 0.5 * kp_);
+  EXPECT_NEAR(ctrl_[1], 0.01, 1e-9);
 }
 
 }  // namespace
