@@ -42,6 +42,7 @@ JointControls::JointControls(const mjModel* m, int first_body, int last_body)
   }
   ref_vel_.assign(driven_dofs_.size(), 0.0);
   ref_acc_.assign(driven_dofs_.size(), 0.0);
+  fixed_.assign(driven_dofs_.size(), 0.0);
 }
 
 void JointControls::CopyCharacterDofs(const double* from, double* to) const {
@@ -106,7 +107,7 @@ void JointControls::ScaleToTorqueLimits(const mjModel* m, const mjData* d,
     if (motor < 0 || !m->actuator_ctrllimited[motor]) continue;
     const int dof = driven_dofs_[i];
     // torque = fixed + s · scaled; the largest s in [0, 1] within limits
-    const double fixed = FixedTorque(m, d, i);
+    const double fixed = fixed_[i];
     const double scaled_part =
         scratch[dof] + m->dof_damping[dof] * h * acc[dof];
     const double lo = gain_[i] * m->actuator_ctrlrange[2 * motor];
@@ -152,12 +153,15 @@ void JointControls::TrackTarget(const mjModel* m, mjData* d,
   // away; Euler treats joint damping D implicitly, (M + hD) qacc = f, so the
   // damping terms are h D acc + D qvel
   mj_mulM(m, d, scratch, acc);
+  for (size_t i = 0; i < driven_dofs_.size(); ++i) {
+    fixed_[i] = FixedTorque(m, d, i);
+  }
   ScaleToTorqueLimits(m, d, acc, scratch);
   const double h = m->opt.timestep;
   for (size_t i = 0; i < driven_dofs_.size(); ++i) {
     const int dof = driven_dofs_[i];
-    const double torque = scratch[dof] + m->dof_damping[dof] * h * acc[dof] +
-                          FixedTorque(m, d, i);
+    const double torque =
+        scratch[dof] + m->dof_damping[dof] * h * acc[dof] + fixed_[i];
     const int motor = actuator_[i];
     if (motor < 0) {
       d->qfrc_applied[dof] = torque;

@@ -69,7 +69,7 @@ class JointControls {
   double FixedTorque(const mjModel* m, const mjData* d, size_t i) const;
   // Scales the desired accelerations `acc` (nv) of every subtree whose
   // root motor would pass its limit by the largest factor that keeps it
-  // within (scratch = M acc on entry and on return).
+  // within (scratch = M acc on entry and on return; fixed_ filled).
   void ScaleToTorqueLimits(const mjModel* m, const mjData* d, double* acc,
                            double* scratch);
 
@@ -79,6 +79,7 @@ class JointControls {
   std::vector<double> gain_;        // per driven dof: force per unit ctrl
   int first_body_ = 0;              // the range's bodies
   std::vector<double> body_scale_;  // per body of the range (work array)
+  std::vector<double> fixed_;       // per driven dof: FixedTorque (work)
   // reference history
   std::vector<double> prev_target_;  // (nq) target of the previous call
   std::vector<double> ref_vel_;      // per driven dof: v_ref [rad/s]
