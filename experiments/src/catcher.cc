@@ -286,9 +286,14 @@ int Catcher::CarryDirection() const {
 void Catcher::TakeOver() {
   if (phase_ != CatchPhase::kClosed) return;
   const ik::Arm arm = plan_.arm == 0 ? ik::Arm::kRight : ik::Arm::kLeft;
+  // the grip the GRAB closed with (it may have moved to another alternative
+  // to stay on its face as the object turned)
+  const ik::InteractionInfo grab = framework_->Info(proxy_id_);
+  const int variant =
+      grab.contacts.empty() ? plan_.variant : grab.contacts[0].grip_variant;
   carry_id_ = framework_->NewInteraction(character_, object_, 0.0, arm,
                                          ik::Action::kCarry, plan_.primitive,
-                                         CarryDirection(), -1, plan_.variant);
+                                         CarryDirection(), -1, variant);
   phase_ = carry_id_ >= 0 ? CatchPhase::kHolding : CatchPhase::kMissed;
 }
 

@@ -17,6 +17,10 @@ using internal::IsFinite;
 using internal::IsUnit;
 using internal::kUnitTolerance;
 
+// NearestGraspVariant: how much nearer (cosine sum) another alternative
+// must be to replace the current one.
+constexpr double kNearerBy = 1e-9;
+
 bool AxesValid(const BodyAxes& axes) {
   return IsUnit(axes.right) && IsUnit(axes.up) && IsUnit(axes.forward) &&
          std::abs(glm::dot(axes.right, axes.up)) < kUnitTolerance &&
@@ -75,6 +79,31 @@ int GraspVariantCount(const GraspJob& job) {
     default:
       return 1;
   }
+}
+
+int NearestGraspVariant(const GraspJob& job, const Vec3& long_O,
+                        const Vec3& back_O) {
+  // the sum of the two axes' cosines, in the object frame (-inf: refused)
+  const Quat R_OW = glm::conjugate(job.R_WO);
+  const auto score = [&](int variant) {
+    GraspJob each = job;
+    each.variant = variant;
+    const GraspResult r = each.Run();
+    if (r.status != IkStatus::kOk) return -HUGE_VAL;
+    return glm::dot(R_OW * r.hand_long_W, long_O) +
+           glm::dot(R_OW * r.hand_back_W, back_O);
+  };
+  // job.variant stays unless another is nearer by more than a rounding
+  int nearest = job.variant;
+  double best = score(job.variant) + kNearerBy;
+  for (int v = 0; v < GraspVariantCount(job); ++v) {
+    const double s = v == job.variant ? -HUGE_VAL : score(v);
+    if (s > best) {
+      best = s;
+      nearest = v;
+    }
+  }
+  return nearest;
 }
 
 bool GraspJob::Validate() const {

@@ -114,6 +114,7 @@ ContactInfo ContactNow(const Interaction& in, const ArmSolver& s) {
                       ? info.p_WW
                       : PalmPoint(*s.rig, info.p_WW, info.R_WH);
   if (s.grasp.status != IkStatus::kOk) return info;
+  info.grip_variant = s.grip_variant;
   Sensed st;
   st.p_WO = in.object->Position();
   st.R_WO = glm::normalize(in.object->Rotation());
@@ -177,6 +178,19 @@ ArmIkJob ArmJob(const Context& ctx, const Interaction& in, const Sensed& st,
   return job;
 }
 
+// Angle [deg] by which a re-solved grip's hand axis may leave the glued one
+// (in the object frame) before it counts as a jump to another face or side:
+// far beyond what one frame of a tracked object turns the grip.
+constexpr double kGripJumpDeg = 30;
+
+// Whether the grip `g` of the object at R_WO left the glued hand axes.
+bool Jumped(const GraspResult& g, const Quat& R_WO, const Glue& glue) {
+  const Quat R_OW = glm::conjugate(R_WO);
+  const double cos = std::cos(kGripJumpDeg * M_PI / 180);
+  return glm::dot(R_OW * g.hand_long_W, glue.long_O) < cos ||
+         glm::dot(R_OW * g.hand_back_W, glue.back_O) < cos;
+}
+
 }  // namespace
 
 bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s) {
@@ -210,8 +224,17 @@ bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s) {
     s->grip_variant = s->fixed_variant = -1;  // out of range: choose
     return SolveGrasp(in, st, s);
   }
-  const GraspResult g = job.Run();
+  GraspResult g = job.Run();
   if (g.status != IkStatus::kOk) return false;
+  if (s->glued && Jumped(g, st.R_WO, s->glue)) {
+    // the object has turned so that the rules' choices swapped (another
+    // face nearer the shoulder, the fingers' away side): stay on the face
+    // and side gripped so far
+    job.variant = s->grip_variant =
+        NearestGraspVariant(job, s->glue.long_O, s->glue.back_O);
+    g = job.Run();
+    if (g.status != IkStatus::kOk) return false;
+  }
   s->grasp = g;
   return true;
 }
@@ -338,6 +361,7 @@ bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
     s->swivel_hint_deg = std::nan("");
     s->swivel_step_deg = std::nan("");
     s->swivel_misses = 0;
+    s->glued = false;
   }
   if (!SolveGrasp(*in, st, s)) {
     in->last_error = "grasp of primitive " + std::to_string(s->primitive) +
@@ -347,6 +371,7 @@ bool PlanGrab(const Context& ctx, Interaction* in, const Sensed& st,
   PlanFingers(s);
   if (s->grasp.pose == GripPoseType::kButton) AimFingertip(ctx, *in, st, s);
   GlueGrasp(st, s);
+  s->glued = true;
   const GraspResult& g = s->grasp;
   const ArmIkResult fin = SolveArm(ctx, *in, st, *s, g.p_WT, g.hand_long_W,
                                    g.hand_back_W, SwivelHint(*s));

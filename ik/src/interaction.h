@@ -44,9 +44,12 @@ struct ArmSolver {
   Arm arm = Arm::kRight;
   int primitive = 0;
   int direction = 0;
-  int grip_variant = -1;  // GraspJob::variant chosen at the GRAB's start
-                          // (GripChoiceJob); -1 = choose on the next solve
+  int grip_variant = -1;   // GraspJob::variant chosen at the GRAB's start
+                           // (GripChoiceJob); -1 = choose on the next solve
   int fixed_variant = -1;  // the variant NewInteraction was given, or -1
+  bool glued = false;      // `glue` holds this GRAB's grip: a later solve
+                           // whose grip jumped takes the alternative
+                           // nearest it (NearestGraspVariant)
   const ArmOutputRig* rig = nullptr;
   double swivel_hint_deg = std::nan("");  // the last target's swivel
                                           // (ArmSwivelJob::hint_deg)

@@ -423,5 +423,38 @@ TEST(Framework, GrabTakesTheGripItIsGiven) {
   EXPECT_LT(glm::length(fallback.hand_long_W - chosen.hand_long_W), 1e-12);
 }
 
+// A GRAB of an object that turns while the hand reaches keeps its hand on
+// the face and side it took (as the catcher's tumbling objects need): the
+// contact stays where it was in the object frame, though half a turn about
+// the vertical swaps the face nearer the shoulder.
+TEST(Framework, GrabOfATurningObjectKeepsItsFace) {
+  FakeCharacter rig = BuildHumanoidRig();
+  const Skeleton sk = IdentifySkeleton(rig);
+  ASSERT_TRUE(sk.ok) << sk.reason;
+  const ArmBones& arm = sk.arms[ArmIndex(Arm::kRight)];
+  const Quat start = glm::angleAxis(0.4, glm::normalize(Vec3(1, 2, 3)));
+  FakeObject book(rig.BonePosition(arm.upper_arm) + Vec3(0.35, 0.05, -0.2),
+                  {SmallBook()});
+  book.SetRotation(start);
+  Framework fw;
+  const int id = fw.NewInteraction(&rig, &book, 0.6, Arm::kRight, Action::kGrab,
+                                   0, 0, -1, 0);
+  ASSERT_GE(id, 0) << fw.RefusalReason(id);
+  const auto contact_O = [&] {
+    const ContactInfo k = fw.Info(id).contacts[0];
+    return glm::conjugate(book.Rotation()) * (k.p_WC - book.Position());
+  };
+  fw.Update(kDt);
+  const Vec3 first = contact_O();
+  const int frames = 30;
+  for (int i = 1; i <= frames; ++i) {
+    const double turn = M_PI * i / frames;
+    book.SetRotation(glm::angleAxis(turn, Vec3(0, 0, 1)) * start);
+    fw.Update(kDt);
+    EXPECT_LT(glm::length(contact_O() - first), 1e-9) << i;
+  }
+  EXPECT_NE(fw.Info(id).contacts[0].grip_variant, 0);  // variant 0 jumped
+}
+
 }  // namespace
 }  // namespace objik::ik

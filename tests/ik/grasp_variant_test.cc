@@ -140,5 +140,39 @@ TEST(GraspBox, TheLastAlternativesGripTheFarFace) {
   }
 }
 
+// Each grip of a one-hand box, turned with the object half a turn about
+// its up axis (so the face nearer the shoulder and the fingers' away side
+// swap), is found again on the same face and side among the alternatives;
+// unturned, it is its own variant.
+TEST(NearestGraspVariant, KeepsTheGripOnTheFaceAndSideOfATurnedBox) {
+  const Quat tilted = AxisAngle(25, {1, 2, 3});
+  GraspJob job = MakeJob(PrimitiveType::kBox, {0.4, -0.25, 1.1}, tilted,
+                         {0.12, 0.08, 0.015});
+  GraspJob turned = job;
+  turned.R_WO = AxisAngle(180, {0, 0, 1}) * tilted;
+  int moved = 0;
+  for (int v = 0; v < GraspVariantCount(job); ++v) {
+    job.variant = v;
+    const GraspResult g = job.Run();
+    ASSERT_EQ(g.status, IkStatus::kOk);
+    const Quat R_OW = glm::conjugate(job.R_WO);
+    const Vec3 long_O = R_OW * g.hand_long_W, back_O = R_OW * g.hand_back_W;
+    EXPECT_EQ(NearestGraspVariant(job, long_O, back_O), v);
+    turned.variant = NearestGraspVariant(turned, long_O, back_O);
+    const GraspResult kept = turned.Run();
+    const Quat R_OW_turned = glm::conjugate(turned.R_WO);
+    EXPECT_NEAR(glm::length(R_OW_turned * kept.hand_long_W - long_O), 0, 1e-9)
+        << v;
+    EXPECT_NEAR(glm::length(R_OW_turned * kept.hand_back_W - back_O), 0, 1e-9)
+        << v;
+    EXPECT_NEAR(glm::length(R_OW_turned * (kept.p_WC - turned.p_WO) -
+                            R_OW * (g.p_WC - job.p_WO)),
+                0, 1e-9)
+        << v;
+    if (turned.variant != v) ++moved;
+  }
+  EXPECT_EQ(moved, GraspVariantCount(job));  // the same index would jump
+}
+
 }  // namespace
 }  // namespace objik::ik

@@ -77,6 +77,9 @@ struct ContactInfo {
   // Largest angle between the hand's long / back axes now (rest-pose hand
   // axes of the skeleton, turned by R_WH) and their targets [deg].
   double axis_error_deg = std::nan("");
+  // The alternative grip taken (GraspJob::variant; a GRAB of an object that
+  // turns may move to another to stay on the face it took), -1 = none yet.
+  int grip_variant = -1;
 };
 
 // A snapshot of one interaction for hosts and experiments.

@@ -131,6 +131,15 @@ inline constexpr int kBoxOneHandVariants = 8;
 // primitive (1 when they leave no freedom: sphere, edge, button, flat box).
 int GraspVariantCount(const GraspJob& job);
 
+// The alternative (GraspJob::variant) whose hand axes, in the object frame,
+// lie nearest `long_O` and `back_O` (an earlier grip's, R_WO⁻¹ · world):
+// the variant that keeps a grip on the same face and side of an object that
+// has turned, where the rules' choices (the face nearer the shoulder, the
+// fingers away from the body) would jump to another. `job.variant` when it
+// is as near as any (to rounding) or no alternative is valid (Validate).
+int NearestGraspVariant(const GraspJob& job, const Vec3& long_O,
+                        const Vec3& back_O);
+
 // The thumb (radial) axis of a hand with these long and back axes: right
 // hand back × long, left hand long × back (mirror images).
 Vec3 HandThumbAxis(Arm arm, const Vec3& hand_long, const Vec3& hand_back);
