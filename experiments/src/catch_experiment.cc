@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <stdexcept>
 
@@ -81,7 +82,8 @@ void AddRow(const CatchTrialResult& r, CsvTable* table) {
                  r.caught ? Flag(r.hold_arm_reached) : NAN,
                  r.pred_err_300ms_mm,
                  r.pred_bound_300ms_mm,
-                 r.end_phase});
+                 r.end_phase,
+                 r.refused_by});
 }
 
 void AddPathRows(const CatchTrialResult& r, CsvTable* table) {
@@ -99,10 +101,12 @@ void AddPathRows(const CatchTrialResult& r, CsvTable* table) {
 void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
   int catchable = 0, success = 0, uncatchable = 0, false_attempts = 0;
   int attempted = 0, caught = 0;
+  std::map<std::string, int> refused;  // catchable throws, by reason
   std::vector<double> palm, pred, bound, reaction, rel, saturated;
   for (const CatchTrialResult& r : rs) {
     if (r.thrown.catchable) {
       ++catchable;
+      if (!r.attempted) ++refused[r.refused_by];
       success += r.held ? 1 : 0;
       attempted += r.attempted ? 1 : 0;
       caught += r.caught ? 1 : 0;
@@ -133,6 +137,14 @@ void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
   // diagnostics (of catchable throws unless said)
   sink->SetMetric("attempt_fraction", ratio(attempted, catchable));
   sink->SetMetric("caught_fraction", ratio(caught, catchable));
+  // why catchable throws were refused (CatchRefusalName), as fractions
+  for (CatchRefusal why : {CatchRefusal::kUnseen, CatchRefusal::kTime,
+                           CatchRefusal::kReach, CatchRefusal::kGrip,
+                           CatchRefusal::kApproach, CatchRefusal::kUncertain}) {
+    const std::string name = CatchRefusalName(why);
+    sink->SetMetric("refused_" + name + "_fraction",
+                    ratio(refused[name], catchable));
+  }
   sink->SetMetric("intercept_err_mm_p50", Percentile(palm, 50));
   sink->SetMetric("rel_speed_mps_p95", Percentile(rel, 95));
   // dynamic mode: the catching arm's motors at their torque limit during
@@ -224,7 +236,8 @@ class CatchExperiment final : public Experiment {
                                       "hold_arm_reached",
                                       "pred_err_300ms_mm",
                                       "pred_bound_300ms_mm",
-                                      "end_phase"});
+                                      "end_phase",
+                                      "refused_by"});
     CsvTable* paths =
         sink->AddTable({"throw", "t_s", "actual_x_m", "actual_z_m",
                         "predicted_x_m", "predicted_z_m", "pred_err_mm"},

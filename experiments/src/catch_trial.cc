@@ -337,6 +337,7 @@ CatchTrialResult CatchTrials::End() {
   const Judge& judge = *judge_;
   r.end_phase = CatchPhaseName(catcher_->phase());
   r.attempted = catcher_->attempted();
+  r.refused_by = CatchRefusalName(catcher_->refusal());
   r.aborted = catcher_->aborted();
   r.held = r.caught && !judge.hold_failed &&
            stepper.time() >= judge.t_caught + kHold_s - 1e-9;

@@ -78,6 +78,7 @@ struct CatchTrialResult {
   ik::BallisticPath fit300;  // the path fitted after 300 ms
   bool has_fit300 = false;
   std::string end_phase;
+  std::string refused_by;  // CatchRefusalName: why it was not attempted
   // actual object positions (t, x, y, z) every kPathEverySteps in flight
   std::vector<std::array<double, 4>> path;
 };

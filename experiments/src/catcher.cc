@@ -10,6 +10,23 @@
 namespace objik::exp {
 namespace {
 
+// The catcher's refusal for a plan failing at `failure`.
+CatchRefusal RefusalOf(ik::InterceptFailure failure) {
+  switch (failure) {
+    case ik::InterceptFailure::kTime:
+      return CatchRefusal::kTime;
+    case ik::InterceptFailure::kReach:
+      return CatchRefusal::kReach;
+    case ik::InterceptFailure::kGrip:
+      return CatchRefusal::kGrip;
+    case ik::InterceptFailure::kApproach:
+      return CatchRefusal::kApproach;
+    case ik::InterceptFailure::kNone:
+      break;
+  }
+  return CatchRefusal::kUnseen;  // a catch: not a refusal
+}
+
 // Peak acceleration of a smoothstep over a distance d in a time T, in
 // units of d / T² (s'' = 6 − 12 u peaks at u = 0).
 constexpr double kSmoothstepAccelFactor = 6;
@@ -32,6 +49,26 @@ const char* CatchPhaseName(CatchPhase phase) {
       return "missed";
     case CatchPhase::kRefused:
       return "refused";
+  }
+  return "?";
+}
+
+const char* CatchRefusalName(CatchRefusal refusal) {
+  switch (refusal) {
+    case CatchRefusal::kUnseen:
+      return "unseen";
+    case CatchRefusal::kTime:
+      return "time";
+    case CatchRefusal::kReach:
+      return "reach";
+    case CatchRefusal::kGrip:
+      return "grip";
+    case CatchRefusal::kApproach:
+      return "approach";
+    case CatchRefusal::kUncertain:
+      return "uncertain";
+    case CatchRefusal::kNone:
+      return "none";
   }
   return "?";
 }
@@ -116,6 +153,7 @@ void Catcher::BeginThrow(sim::MujocoObject* object, double t_release) {
   last_decision_t_ = -1e9;
   proxy_id_ = carry_id_ = -1;
   aborted_ = false;
+  refusal_ = CatchRefusal::kUnseen;
 }
 
 ik::Vec3 Catcher::Palm(int arm) const {
@@ -187,11 +225,17 @@ void Catcher::Decide(double t) {
   if (w.newest().t - w[0].t < options_.min_span_s - 1e-9) return;
   const ik::InterceptJob job = Job(t);
   ik::InterceptPlan plan = job.Run();
-  if (!plan.ok()) return;
+  if (!plan.ok()) {
+    Refused(RefusalOf(plan.failure));
+    return;
+  }
   // the plan must hold with the prediction's uncertainty too
   const double sigma =
       fit_.PositionStdDev(plan.schedule.t_catch, options_.sigma_m);
-  if (plan.margin_m < options_.confidence_sigmas * sigma) return;
+  if (plan.margin_m < options_.confidence_sigmas * sigma) {
+    Refused(CatchRefusal::kUncertain);
+    return;
+  }
   // wait (and watch) while the GRAB can still start later
   if (plan.time_slack_s > options_.decide_every_s) return;
   plan_ = plan;
@@ -206,7 +250,10 @@ void Catcher::Decide(double t) {
       character_, proxy_.get(), plan_.grab_s + dt, arm, ik::Action::kGrab,
       plan.primitive, plan.direction, -1, plan.variant);
   phase_ = proxy_id_ >= 0 ? CatchPhase::kReaching : CatchPhase::kRefused;
+  if (proxy_id_ >= 0) refusal_ = CatchRefusal::kNone;
 }
+
+void Catcher::Refused(CatchRefusal why) { refusal_ = std::max(refusal_, why); }
 
 void Catcher::Recheck(double t) {
   last_decision_t_ = t;

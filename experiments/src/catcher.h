@@ -130,6 +130,22 @@ enum class CatchPhase {
 // Returns "idle", "watching", ... (for notes).
 const char* CatchPhaseName(CatchPhase phase);
 
+// Why a throw was not attempted: the furthest the catcher's decisions got
+// (ik::InterceptFailure's order, then the prediction's uncertainty).
+enum class CatchRefusal {
+  kUnseen,     // no decision: too few observations before giving up
+  kTime,       // no GRAB could still start in time
+  kReach,      // every catch corridor leaves the arms' reach
+  kGrip,       // no grip the arm takes where the corridor fits
+  kApproach,   // only grips that turn the palm from the flight
+  kUncertain,  // a catch fits, but not by the prediction's uncertainty
+  kNone,       // attempted
+};
+
+// Returns "unseen", "time", "reach", "grip", "approach", "uncertain" or
+// "none" (catch.csv's refused_by).
+const char* CatchRefusalName(CatchRefusal refusal);
+
 // One catcher on character 0 of a world. Register BeforeIk / AfterIk
 // around the framework's Update in the stepper's IK hook.
 class Catcher {
@@ -160,6 +176,8 @@ class Catcher {
   CatchPhase phase() const { return phase_; }
   bool attempted() const { return proxy_id_ >= 0; }
   bool aborted() const { return aborted_; }
+  // Why this throw is not attempted (so far); kNone once it is.
+  CatchRefusal refusal() const { return refusal_; }
   const ik::InterceptPlan& plan() const { return plan_; }
   double commit_time() const { return commit_t_; }
   int proxy_id() const { return proxy_id_; }
@@ -174,6 +192,8 @@ class Catcher {
 
  private:
   void Decide(double t);
+  // Keeps the furthest reason a decision refused the throw for.
+  void Refused(CatchRefusal why);
   void Recheck(double t);
   void MoveProxy(double t);
   // The proxy's offset toward the shoulder after the ride-down [m].
@@ -208,6 +228,7 @@ class Catcher {
   int proxy_id_ = -1;
   int carry_id_ = -1;
   bool aborted_ = false;
+  CatchRefusal refusal_ = CatchRefusal::kUnseen;
 };
 
 }  // namespace objik::exp

@@ -152,14 +152,21 @@ InterceptPlan InterceptJob::Evaluate(int arm, double t_catch) const {
   // cheap checks first: time, corridor; then the grip
   plan.margin_m =
       CorridorMargin(fit->path, c, a.reach, a.p_WS, a.axes.forward, o.limits);
-  if (plan.time_slack_s < 0 || plan.margin_m < 0) return plan;
+  if (plan.time_slack_s < 0) return plan;
+  plan.failure = InterceptFailure::kReach;
+  if (plan.margin_m < 0) return plan;
   if (!internal::BestGrip(*this, a, s, &plan)) {
     plan.approach_cos = -2;
+    plan.failure = InterceptFailure::kGrip;
     return plan;
   }
   plan.margin_m =
       std::min(plan.margin_m, Clearance(a, o.limits, plan.p_WC_catch));
-  if (plan.margin_m >= 0 && plan.approach_cos >= o.min_approach_cos) {
+  // the contact itself out of reach counts with the corridor
+  if (plan.margin_m < 0) return plan;
+  plan.failure = InterceptFailure::kApproach;
+  if (plan.approach_cos >= o.min_approach_cos) {
+    plan.failure = InterceptFailure::kNone;
     plan.status = InterceptStatus::kOk;
   }
   return plan;
@@ -179,9 +186,11 @@ InterceptPlan InterceptJob::Run() const {
   if (tabulated.has_spin) tabulated.spin.Tabulate(last + options.step_s);
   InterceptJob job = *this;
   job.fit = &tabulated;
+  InterceptFailure furthest = InterceptFailure::kTime;
   for (int arm = 0; arm < arm_count; ++arm) {
     for (double t = first; t <= last + 1e-9; t += options.step_s) {
       const InterceptPlan p = job.Evaluate(arm, t);
+      furthest = std::max(furthest, p.failure);
       const bool better = !have_best || (p.ok() && !best.ok()) ||
                           (p.ok() == best.ok() && Score(p) > Score(best));
       if (better) {
@@ -190,6 +199,7 @@ InterceptPlan InterceptJob::Run() const {
       }
     }
   }
+  if (!best.ok()) best.failure = furthest;
   return best;
 }
 

@@ -66,6 +66,9 @@ TEST(CatchTrials, CatchesAndHoldsABallInDynamicMode) {
   const CatchTrialResult miss = trials.RunNext(step);
   EXPECT_FALSE(miss.thrown.catchable);
   EXPECT_FALSE(miss.attempted);  // no false attempt
+  // catch.csv's refused_by: why (here: its corridor leaves the reach)
+  EXPECT_EQ(r.refused_by, "none");
+  EXPECT_EQ(miss.refused_by, "reach");
 }
 
 // Kinematic mode too: the caught ball stays in the closed hand, and the
@@ -82,7 +85,7 @@ TEST(CatchTrials, HoldsTheCaughtBallInKinematicModeToo) {
   const CatchTrialResult r = trials.RunNext([](sim::Stepper* s) { s->Step(); });
   EXPECT_EQ(r.object, "ball");
   ASSERT_TRUE(r.caught) << "palm " << r.palm_err_mm << " mm";
-  EXPECT_LT(r.palm_err_mm, 1e-6);  // kinematic: exact
+  EXPECT_LT(r.palm_err_mm, 1e-6);           // kinematic: exact
   EXPECT_TRUE(std::isnan(r.saturated_ms));  // no motors drive the arm
   EXPECT_TRUE(r.held) << "hold error " << r.hold_err_mm_max << " mm";
   EXPECT_LT(r.hold_err_mm_max, 1e-6);
@@ -277,6 +280,17 @@ TEST(CatchExperiment, MatchesTheBaselineSummary) {
        CompareWithBaseline(current, baseline, CatchRule)) {
     ADD_FAILURE() << Describe("catch", r);
   }
+  // every catchable throw is attempted or refused for one reason
+  double shares = 0;
+  for (const char* key :
+       {"attempt_fraction", "refused_unseen_fraction", "refused_time_fraction",
+        "refused_reach_fraction", "refused_grip_fraction",
+        "refused_approach_fraction", "refused_uncertain_fraction"}) {
+    const double* share = current.metrics.Find(key);
+    ASSERT_NE(share, nullptr) << key;
+    shares += *share;
+  }
+  EXPECT_NEAR(shares, 1, 1e-9);
 }
 
 // --air-drag: the run's world is filled with air and the summary says so.

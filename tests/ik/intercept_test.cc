@@ -93,6 +93,7 @@ TEST(InterceptJob, RefusesAThrowThatMissesTheEnvelope) {
   const std::vector<Primitive> ball = Ball();
   const InterceptPlan plan = JobFor(&fit, &ball).Run();
   EXPECT_EQ(plan.status, InterceptStatus::kNoFeasiblePoint);
+  EXPECT_EQ(plan.failure, InterceptFailure::kReach);
   EXPECT_LT(plan.margin_m, 0);
 }
 
@@ -106,8 +107,10 @@ TEST(InterceptJob, RefusesACatchTheArmCannotMakeInTime) {
   job.options.horizon_s = 0.15;
   const InterceptPlan plan = job.Run();
   EXPECT_FALSE(plan.ok());
+  EXPECT_EQ(plan.failure, InterceptFailure::kTime);
   const InterceptPlan late = job.Evaluate(0, 1.1);
   EXPECT_FALSE(late.ok());
+  EXPECT_EQ(late.failure, InterceptFailure::kTime);
   EXPECT_LT(late.time_slack_s, 0);
   EXPECT_LT(late.t_start, job.t_now);
 }
@@ -119,11 +122,18 @@ TEST(InterceptJob, TurnsThePalmOfABallGripToTheIncomingBall) {
   const TrajectoryFit fit =
       FlightThrough(Vec3(2.2, -0.2, 1.6), Vec3(0.35, -0.2, 1.35), 1.1);
   const std::vector<Primitive> ball = Ball();
-  const InterceptPlan plan = JobFor(&fit, &ball).Run();
+  InterceptJob job = JobFor(&fit, &ball);
+  const InterceptPlan plan = job.Run();
   ASSERT_TRUE(plan.ok());
+  EXPECT_EQ(plan.failure, InterceptFailure::kNone);
   EXPECT_EQ(plan.direction, 1);
   EXPECT_GT(plan.approach_cos, 0.99);
   EXPECT_NEAR(glm::dot(plan.back_W, glm::normalize(plan.v_WO_catch)), 1, 1e-9);
+  // no palm faces the flight better than straight on: refused for it
+  job.options.min_approach_cos = 1.01;
+  const InterceptPlan turned = job.Run();
+  EXPECT_FALSE(turned.ok());
+  EXPECT_EQ(turned.failure, InterceptFailure::kApproach);
 }
 
 TEST(InterceptJob, RefusesAThrowTooFastForTheHandToMatch) {
@@ -246,6 +256,7 @@ TEST(InterceptJob, RefusesAGripTheWristCannotTake) {
   job.options.wrist_margin_deg = 0;
   const InterceptPlan refused = job.Run();
   EXPECT_FALSE(refused.ok());
+  EXPECT_EQ(refused.failure, InterceptFailure::kGrip);
   EXPECT_GT(refused.wrist_excess_deg, 0);
 }
 

@@ -209,9 +209,23 @@ enum class InterceptStatus {
   kInvalidInput,     // bad fit, arms or options (Validate)
 };
 
+// The first condition a candidate fails, in the order they are checked:
+// the GRAB's start (time), the corridor inside reach, a grip the arm takes,
+// the palm facing the flight. Later values got further.
+enum class InterceptFailure {
+  kTime,      // the GRAB would have had to start before now
+  kReach,     // the corridor leaves the arm's reach (or the body's front)
+  kGrip,      // no grip of the object the arm takes at the catch
+  kApproach,  // the grips the arm takes turn the palm from the flight
+  kNone,      // every condition holds
+};
+
 // One evaluated (arm, catch time) pair.
 struct InterceptPlan {
   InterceptStatus status = InterceptStatus::kNoFeasiblePoint;
+  // Evaluate: the first condition this plan fails. Run without a catch:
+  // the furthest any candidate got (why the throw is refused).
+  InterceptFailure failure = InterceptFailure::kTime;
   int arm = -1;           // index into InterceptJob::arms
   int primitive = 0;      // primitive index of the grip
   int direction = 0;      // its catch grip's direction (catch_grip.h)
