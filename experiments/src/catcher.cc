@@ -285,14 +285,14 @@ ik::Vec3 Catcher::Lateral(double t, double sigma) const {
   const ik::CatchSchedule& c = plan_.schedule;
   if (t >= c.t_catch) return ik::Vec3(0.0);
   // the open hand's clearance shrinks to 0 (smoothstep) once the hand
-  // moves with the object, over the match window, or longer where the
-  // hand's acceleration limit needs it (a smoothstep over d in T peaks at
+  // moves with the object, over the match window, or longer where its
+  // acceleration bound needs it (a smoothstep over d in T peaks at
   // 6 d / T²); a palm turned away from the flight (approach cos < 0) also
   // stays clear of the path's part the object still has to cover, σ − t
   const double span =
       std::max(c.t_catch - c.match(),
                std::sqrt(kSmoothstepAccelFactor * options_.lateral_m /
-                         options_.intercept.limits.max_accel_mps2));
+                         options_.lateral_accel_mps2));
   const double t0 = c.t_catch - span;
   const double u = span > 0 ? std::clamp((t - t0) / span, 0.0, 1.0) : 1;
   const double speed = glm::length(plan_.v_WO_catch);

@@ -25,7 +25,7 @@
 //     in toward the shoulder;
 //   * the hand also runs lateral_m off the path on its back-of-hand side
 //     and closes in only once it moves with the object (over the match
-//     window, or longer where ik::CatchLimits' acceleration needs), so the
+//     window, or longer where lateral_accel_mps2 needs), so the
 //     object enters the open hand palm first, at the hand's speed, rather
 //     than running into the fingers along the path;
 //   * every new observation refits the flight and moves the proxy; a plan
@@ -100,10 +100,16 @@ struct CatcherOptions {
   double draw_in_share = 0.7;
   // The hand approaches the object sideways: it runs this far off the
   // path on its back-of-hand side and closes in on the object only once it
-  // moves with it (the match window, longer where the hand's acceleration
-  // limit needs), so the object is not run into the fingers along the
-  // path but enters the open hand palm first [m].
+  // moves with it (the match window, longer where lateral_accel_mps2
+  // needs), so the object is not run into the fingers along the path but
+  // enters the open hand palm first [m].
   double lateral_m = 0.05;
+  // Peak acceleration of that closing-in [m/s²] (its span is at least
+  // √(6 lateral_m / this)). It comes on top of the ramp's along the path,
+  // so it is gentler than ik::CatchLimits' 150: at 150 (45 ms) the dynamic
+  // arm caught 64 of 252 catchable throws (seeds 1-3, 120 each), at 100
+  // (55 ms) 69, at 60 (71 ms) 69; kinematic 84 and 83.
+  double lateral_accel_mps2 = 100;
   double draw_in_s = 0.25;
   double give_up_s = 1.5;  // after release: stop watching [s]
   // No GRAB starts earlier after the release (the human reaction time the

@@ -118,8 +118,8 @@ TEST(CatchTrials, ClosesTheSideGapOnlyOnceTheHandMovesWithTheBall) {
     const ik::CatchSchedule& plan = c.plan().schedule;
     const ik::Vec3 on_path = c.fit().Predict(plan.Sigma(t)).p_WO;
     const double gap = glm::length(c.proxy()->Position() - on_path);
-    const double span = std::sqrt(6 * catcher.lateral_m /
-                                  catcher.intercept.limits.max_accel_mps2);
+    const double span =
+        std::sqrt(6 * catcher.lateral_m / catcher.lateral_accel_mps2);
     if (t > plan.t_arm && t < plan.t_catch - span - 1e-3) {
       ramp_gap_min = std::min(ramp_gap_min, gap);
       ramp_gap_max = std::max(ramp_gap_max, gap);
