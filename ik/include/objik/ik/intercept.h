@@ -196,8 +196,12 @@ struct InterceptOptions {
   double min_grab_s = kMinCatchGrab_s;          // MinGrabDuration
   CatchLimits limits;                           // the corridor
   double min_approach_cos = -0.3;  // cos(palm normal, −incoming direction)
-  double wrist_margin_deg = 5;     // wrist angles this far inside WristRange
-                                   // (the catcher narrows the hinges by it)
+  // Wrist angles this far inside WristRange (the catcher narrows the hinges
+  // by it too) [deg]. A margin refuses grips the arm takes at its limits:
+  // over seeds 1-3 (120 throws each) the dynamic catcher held 64 / 69 /
+  // 71 / 72 / 73 of 252 catchable throws at 8 / 5 / 2.5 / 1 / 0, the
+  // kinematic 83 at 5 and 85 at 0, with noise 50 at 5 and 52 at 0.
+  double wrist_margin_deg = 0;
   double step_s = 0.01;            // spacing of the candidate catch times [s]
   double horizon_s = 1.5;          // candidates up to now + horizon [s]
 };
