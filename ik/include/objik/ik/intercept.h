@@ -195,7 +195,13 @@ struct InterceptOptions {
   double peak_speed_mps = kCatchPeakSpeed_mps;  // MinGrabDuration
   double min_grab_s = kMinCatchGrab_s;          // MinGrabDuration
   CatchLimits limits;                           // the corridor
-  double min_approach_cos = -0.3;  // cos(palm normal, −incoming direction)
+  // Least cos(palm normal, −incoming direction). The hand moves with the
+  // object and closes in on it palm first from the side (the catcher's
+  // lateral gap), so the palm may turn well away from the flight: over
+  // seeds 1-3 (120 throws each) the dynamic catcher held 73 / 75 / 70 of
+  // 252 catchable throws at −0.3 / −0.6 / −1, the kinematic 85 / 94 at
+  // −0.3 / −0.6, with noise 63 / 65 at −0.3 / −0.6.
+  double min_approach_cos = -0.6;
   // Wrist angles this far inside WristRange (the catcher narrows the hinges
   // by it too) [deg]. A margin refuses grips the arm takes at its limits:
   // over seeds 1-3 (120 throws each) the dynamic catcher held 64 / 69 /
