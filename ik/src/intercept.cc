@@ -17,9 +17,10 @@ constexpr double kMarginCap_m = 0.05;
 constexpr double kSlackCap_s = 0.2;
 constexpr double kSlackWeight_mps = 0.1;  // [m/s]: slack to metres
 
-double Score(const InterceptPlan& p) {
+double Score(const InterceptPlan& p, const InterceptOptions& o) {
   return std::min(p.margin_m, kMarginCap_m) +
-         kSlackWeight_mps * std::min(p.time_slack_s, kSlackCap_s);
+         kSlackWeight_mps * std::min(p.time_slack_s, kSlackCap_s) -
+         o.shoulder_rate_weight_m * p.shoulder_rate_radps;
 }
 
 // Smoothstep ramp s(u) = 3u² − 2u³ and its integral and derivative.
@@ -29,6 +30,16 @@ double RampSlope(double u) { return 6 * u * (1 - u); }
 
 bool Finite(const Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// Angular rate of the line from p_WS to p_W for a point moving at v_W
+// [rad/s] (0 at the shoulder itself).
+double TurnRate(const Vec3& p_WS, const Vec3& p_W, const Vec3& v_W) {
+  const Vec3 d = p_W - p_WS;
+  const double r = glm::length(d);
+  if (!(r > 1e-9)) return 0;
+  const Vec3 u = d / r;
+  return glm::length(v_W - glm::dot(v_W, u) * u) / r;
 }
 
 // Clearance of a point from one arm's reach limits (< 0 outside) [m].
@@ -119,7 +130,8 @@ bool InterceptJob::Validate() const {
   const CatchLimits& l = o.limits;
   return o.step_s > 0 && l.corridor_step_s > 0 && o.peak_speed_mps > 0 &&
          l.match_s >= 0 && l.min_stop_s >= 0 && l.stop_accel_mps2 > 0 &&
-         l.max_accel_mps2 > 0 && o.horizon_s > 0 && std::isfinite(t_now);
+         l.max_accel_mps2 > 0 && o.horizon_s > 0 &&
+         o.shoulder_rate_weight_m >= 0 && std::isfinite(t_now);
 }
 
 InterceptPlan InterceptJob::Evaluate(int arm, double t_catch) const {
@@ -160,6 +172,7 @@ InterceptPlan InterceptJob::Evaluate(int arm, double t_catch) const {
     plan.failure = InterceptFailure::kGrip;
     return plan;
   }
+  plan.shoulder_rate_radps = TurnRate(a.p_WS, plan.p_WC_catch, s.v_WO);
   plan.margin_m =
       std::min(plan.margin_m, Clearance(a, o.limits, plan.p_WC_catch));
   // the contact itself out of reach counts with the corridor
@@ -191,8 +204,9 @@ InterceptPlan InterceptJob::Run() const {
     for (double t = first; t <= last + 1e-9; t += options.step_s) {
       const InterceptPlan p = job.Evaluate(arm, t);
       furthest = std::max(furthest, p.failure);
-      const bool better = !have_best || (p.ok() && !best.ok()) ||
-                          (p.ok() == best.ok() && Score(p) > Score(best));
+      const bool better =
+          !have_best || (p.ok() && !best.ok()) ||
+          (p.ok() == best.ok() && Score(p, options) > Score(best, options));
       if (better) {
         best = p;
         have_best = true;

@@ -86,6 +86,31 @@ TEST(InterceptJob, ChoosesAFeasiblePointInsideReach) {
       1e-12);
 }
 
+TEST(InterceptJob, PrefersTheCatchTheShoulderTurnsSlowerFor) {
+  const TrajectoryFit fit =
+      FlightThrough(Vec3(2.2, -0.2, 1.6), Vec3(0.35, -0.2, 1.35), 1.1);
+  const std::vector<Primitive> ball = Ball();
+  InterceptJob job = JobFor(&fit, &ball);
+  job.options.min_approach_cos = -1;
+  job.options.shoulder_rate_weight_m = 0;
+  const InterceptPlan roomy = job.Run();
+  job.options.shoulder_rate_weight_m = 0.05;
+  const InterceptPlan slow = job.Run();
+  ASSERT_TRUE(roomy.ok());
+  ASSERT_TRUE(slow.ok());
+  // the rate is that of the line from the shoulder to the contact point
+  // when the hand moves with the object there
+  const Vec3 d = slow.p_WC_catch - job.arms[slow.arm].p_WS;
+  const Vec3 u = glm::normalize(d);
+  const Vec3 across = slow.v_WO_catch - glm::dot(slow.v_WO_catch, u) * u;
+  EXPECT_NEAR(slow.shoulder_rate_radps, glm::length(across) / glm::length(d),
+              1e-12);
+  EXPECT_LT(slow.shoulder_rate_radps, roomy.shoulder_rate_radps - 0.5)
+      << slow.shoulder_rate_radps << " " << roomy.shoulder_rate_radps;
+  job.options.shoulder_rate_weight_m = -1;
+  EXPECT_FALSE(job.Validate());
+}
+
 TEST(InterceptJob, RefusesAThrowThatMissesTheEnvelope) {
   // passes 0.3 m beside the right sphere's surface
   const TrajectoryFit fit =

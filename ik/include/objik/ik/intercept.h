@@ -18,7 +18,9 @@
 //     given, those hinges taking the hand at the swivel the framework
 //     chooses. The plan names the alternative, and the catcher hands it to
 //     NewInteraction, so the arm takes the grip that was checked.
-// No feasible candidate = refuse the throw (no attempt).
+// No feasible candidate = refuse the throw (no attempt). Of the feasible
+// ones the best scores: a roomy corridor, then time to spare, less the
+// shoulder rate the catch asks (InterceptOptions::shoulder_rate_weight_m).
 //
 // Why a corridor and not a point: a catch counts only when the hand moves
 // with the object (relative speed < 1 m/s, issue 6 §4), so the hand waits
@@ -208,8 +210,15 @@ struct InterceptOptions {
   // 71 / 72 / 73 of 252 catchable throws at 8 / 5 / 2.5 / 1 / 0, the
   // kinematic 83 at 5 and 85 at 0, with noise 50 at 5 and 52 at 0.
   double wrist_margin_deg = 0;
-  double step_s = 0.01;            // spacing of the candidate catch times [s]
-  double horizon_s = 1.5;          // candidates up to now + horizon [s]
+  // Score cost per rad/s of InterceptPlan::shoulder_rate_radps [m]. A hand
+  // that moves with the object near the shoulder must turn the arm fast
+  // (a dynamic arm saturates and lags): over seeds 1-3 (120 throws each)
+  // the dynamic catcher held 75 / 79 / 80 / 80 / 77 of 252 catchable
+  // throws at 0 / 0.002 / 0.005 / 0.01 / 0.02, the kinematic 94 / 98 at
+  // 0 / 0.005, with noise 65 / 68 at 0 / 0.005.
+  double shoulder_rate_weight_m = 0.005;
+  double step_s = 0.01;    // spacing of the candidate catch times [s]
+  double horizon_s = 1.5;  // candidates up to now + horizon [s]
 };
 
 // Why a plan has no catch.
@@ -253,6 +262,10 @@ struct InterceptPlan {
   double wrist_excess_deg = 0;  // grip's wrist angles beyond the range
   double time_slack_s = -1;     // t_start − t_now (>= 0 feasible) [s]
   double peak_accel_mps2 = 0;   // along the corridor's ramp
+  // How fast the line from the shoulder to the contact turns when the hand
+  // moves with the object there: |v_WO_catch ⟂ that line| / its length
+  // [rad/s].
+  double shoulder_rate_radps = 0;
 
   // True when every condition holds (margin, time, acceleration, grip).
   bool ok() const { return status == InterceptStatus::kOk; }
@@ -268,10 +281,11 @@ struct InterceptJob {
   InterceptOptions options;
 
   // Non-null fit with ok(), at least one primitive, 1 <= arm_count <= 2,
-  // positive lengths and radii, positive steps.
+  // positive lengths and radii, positive steps, a weight >= 0.
   bool Validate() const;
-  // The best feasible candidate over every arm and catch time (largest
-  // corridor margin); kNoFeasiblePoint with the least bad one otherwise.
+  // The best feasible candidate over every arm and catch time (the best
+  // score, see the file comment); kNoFeasiblePoint with the least bad one
+  // otherwise.
   InterceptPlan Run() const;
   // Evaluates one arm at one catch time (the committed plan, re-checked
   // as the fit sharpens). `status` is kOk when every condition holds.
