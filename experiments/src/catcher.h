@@ -23,6 +23,9 @@
 //     object's velocity, moves with it while the fingers finish closing
 //     (t_match .. t_catch), then rides down to rest and draws the object
 //     in toward the shoulder;
+//   * a box's grip stays on the face and side planned at the catch
+//     (Framework::SetGripReference): the rules name its alternatives from
+//     the shoulder, and a tumbling box swaps them on its way there;
 //   * the hand also runs lateral_m off the path on its back-of-hand side
 //     and closes in only once it moves with the object (over the match
 //     window, or longer where lateral_accel_mps2 needs), so the
@@ -206,6 +209,8 @@ class Catcher {
   // Keeps the furthest reason a decision refused the throw for.
   void Refused(CatchRefusal why);
   void Recheck(double t);
+  // Has the GRAB keep the grip planned at t_catch on a box's face.
+  void KeepPlannedFace(double t_catch);
   void MoveProxy(double t);
   // The proxy's offset toward the shoulder after the ride-down [m].
   ik::Vec3 DrawIn(double t, const ik::Vec3& p_WO) const;

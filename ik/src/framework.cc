@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "interaction.h"
+#include "validate_util.h"
 
 namespace objik::ik {
 
@@ -286,6 +287,21 @@ bool Framework::SetAction(int id, Action action) {
   if (!impl_->Begin(in, action, st)) {
     internal::Log(impl_->ctx, LogLevel::kWarning, in->last_error);
     return false;
+  }
+  return true;
+}
+
+bool Framework::SetGripReference(int id, const Vec3& long_O,
+                                 const Vec3& back_O) {
+  Interaction* in = impl_->Live(id);
+  if (in == nullptr || in->action != Action::kGrab ||
+      !internal::IsUnit(long_O) || !internal::IsUnit(back_O)) {
+    return false;
+  }
+  for (internal::ArmSolver& a : in->arms) {
+    a.has_grip_ref = true;
+    a.ref_long_O = long_O;
+    a.ref_back_O = back_O;
   }
   return true;
 }

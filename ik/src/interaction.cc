@@ -224,9 +224,13 @@ bool SolveGrasp(const Interaction& in, const Sensed& st, ArmSolver* s) {
     s->grip_variant = s->fixed_variant = -1;  // out of range: choose
     return SolveGrasp(in, st, s);
   }
+  if (s->has_grip_ref) {
+    job.variant = s->grip_variant =
+        NearestGraspVariant(job, s->ref_long_O, s->ref_back_O);
+  }
   GraspResult g = job.Run();
   if (g.status != IkStatus::kOk) return false;
-  if (s->glued && Jumped(g, st.R_WO, s->glue)) {
+  if (s->glued && !s->has_grip_ref && Jumped(g, st.R_WO, s->glue)) {
     // the object has turned so that the rules' choices swapped (another
     // face nearer the shoulder, the fingers' away side): stay on the face
     // and side gripped so far

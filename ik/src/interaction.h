@@ -50,6 +50,11 @@ struct ArmSolver {
   bool glued = false;      // `glue` holds this GRAB's grip: a later solve
                            // whose grip jumped takes the alternative
                            // nearest it (NearestGraspVariant)
+  // Framework::SetGripReference: every solve takes the alternative nearest
+  // these hand axes (object frame).
+  bool has_grip_ref = false;
+  Vec3 ref_long_O{0.0};
+  Vec3 ref_back_O{0.0};
   const ArmOutputRig* rig = nullptr;
   double swivel_hint_deg = std::nan("");  // the last target's swivel
                                           // (ArmSwivelJob::hint_deg)

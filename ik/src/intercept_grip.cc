@@ -147,6 +147,7 @@ bool BestGrip(const InterceptJob& job, const InterceptArm& a,
         plan->back_W = c.normal;
         plan->p_WC_catch = r.p_WC;
         plan->hand_back_W = r.hand_back_W;
+        plan->hand_long_W = r.hand_long_W;
         found = true;
       }
     }

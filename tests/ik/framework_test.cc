@@ -456,5 +456,54 @@ TEST(Framework, GrabOfATurningObjectKeepsItsFace) {
   EXPECT_NE(fw.Info(id).contacts[0].grip_variant, 0);  // variant 0 jumped
 }
 
+// A GRAB given a grip reference (SetGripReference, as the catcher gives the
+// grip it checked at the catch pose) takes, at every solve, the alternative
+// nearest it in the object frame: where the object ends up in the pose the
+// reference came from, the hand takes that very grip.
+TEST(Framework, GrabWithAGripReferenceTakesTheNearestGrip) {
+  FakeCharacter rig = BuildHumanoidRig();
+  const Skeleton sk = IdentifySkeleton(rig);
+  ASSERT_TRUE(sk.ok) << sk.reason;
+  const ArmBones& arm = sk.arms[ArmIndex(Arm::kRight)];
+  const Quat start = glm::angleAxis(0.4, glm::normalize(Vec3(1, 2, 3)));
+  const Quat later =
+      glm::angleAxis(2.5, glm::normalize(Vec3(-1, 3, 1))) * start;
+  FakeObject book(rig.BonePosition(arm.upper_arm) + Vec3(0.35, 0.05, -0.2),
+                  {SmallBook()});
+  book.SetRotation(later);
+  GraspJob grasp = RightGrasp(rig, sk, SmallBook(), book);
+  grasp.variant = 5;
+  const GraspResult planned = grasp.Run();
+  ASSERT_EQ(planned.status, IkStatus::kOk);
+  const Vec3 long_O = glm::conjugate(later) * planned.hand_long_W;
+  const Vec3 back_O = glm::conjugate(later) * planned.hand_back_W;
+  book.SetRotation(start);
+  Framework fw;
+  const int id = fw.NewInteraction(&rig, &book, 0.6, Arm::kRight, Action::kGrab,
+                                   0, 0, -1, 0);
+  ASSERT_GE(id, 0) << fw.RefusalReason(id);
+  EXPECT_FALSE(fw.SetGripReference(id, 2.0 * long_O, back_O));
+  EXPECT_FALSE(fw.SetGripReference(id + 1, long_O, back_O));
+  ASSERT_TRUE(fw.SetGripReference(id, long_O, back_O));
+  // the object turns to where the reference came from; the GRAB re-solves
+  // (SPEC §8) and takes that grip, then keeps the nearest as it turns on
+  book.SetRotation(later);
+  RunFor(&fw, 0.45);
+  const ContactInfo k = fw.Info(id).contacts[0];
+  EXPECT_EQ(k.grip_variant, 5);
+  EXPECT_LT(glm::length(k.p_WC - planned.p_WC), 1e-9);
+  EXPECT_LT(glm::length(k.hand_long_W - planned.hand_long_W), 1e-9);
+  EXPECT_LT(glm::length(k.hand_back_W - planned.hand_back_W), 1e-9);
+  for (int i = 1; i <= 6; ++i) {  // still the GRAB (0.6 s)
+    book.SetRotation(glm::angleAxis(0.5 * i, Vec3(0, 0, 1)) * later);
+    GraspJob now = RightGrasp(rig, sk, SmallBook(), book);
+    now.variant = fw.Info(id).contacts[0].grip_variant;  // kept on ties
+    fw.Update(kDt);
+    EXPECT_EQ(fw.Info(id).contacts[0].grip_variant,
+              NearestGraspVariant(now, long_O, back_O))
+        << i;
+  }
+}
+
 }  // namespace
 }  // namespace objik::ik

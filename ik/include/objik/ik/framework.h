@@ -124,6 +124,13 @@ class Framework {
   bool HasGrabbed(int id) const;
   // Switches a running interaction; false for a dead id.
   bool SetAction(int id, Action action);
+  // From the next solve on, the GRAB's arms take the alternative grip
+  // (GraspJob::variant) whose hand axes lie nearest `long_O` and `back_O`
+  // (unit, in the object frame; NearestGraspVariant) at every solve: a
+  // catcher keeps the face and side of a box it planned to catch at, as
+  // the box turns on its way there. False for a dead id, another action
+  // or axes not unit.
+  bool SetGripReference(int id, const Vec3& long_O, const Vec3& back_O);
   // Stops sending bones; the host blends back; IKStopCarrying when the
   // object is no longer placed. False for a dead id.
   bool TerminateInteraction(int id);

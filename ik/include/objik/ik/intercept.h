@@ -251,6 +251,7 @@ struct InterceptPlan {
   int variant = 0;        // its GraspJob::variant
   Vec3 back_W{0.0};       // ... and back-of-hand direction (spheres)
   Vec3 hand_back_W{0.0};  // the grip's back-of-hand axis at t_catch
+  Vec3 hand_long_W{0.0};  // ... and its hand long axis
   CatchSchedule schedule;
   double grab_s = 0;         // GRAB duration = t_catch − t_start [s]
   double t_start = 0;        // latest GRAB start that makes it [s]
