@@ -27,6 +27,13 @@
     <numeric name="objik_reach_radius" data="0.67"/>
     <!-- side table top height [m] -->
     <numeric name="objik_side_table_height" data="0.80"/>
+    <!-- natural frequency of the dynamic drive's tracking [Hz] (the
+         default is 6): a catch asks the arm to match a flying object's
+         speed within 50-100 ms. Pooled over seeds 1-3 x 120 throws the
+         dynamic catcher held 73 / 80 / 81 / 86 / 85 / 86 of 252 catchable
+         throws at 4 / 6 / 10 / 15 / 20 / 25 Hz, with noise 68 at 6 and
+         76 at 15; the motors' torque limits are the same. -->
+    <numeric name="objik_drive_hz" data="15"/>
   </custom>
 
   <statistic center="1.5 0 1.2" extent="4"/>

@@ -1,7 +1,9 @@
 #include "objik/sim/world.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <string>
 
 #include "objik/sim/errors.h"
 
@@ -12,6 +14,19 @@ namespace fs = std::filesystem;
 
 bool IsGripSite(const Scene& scene, int site) {
   return scene.SiteName(site).rfind("grip", 0) == 0;
+}
+
+// The drive gains of the scene's characters (kDriveHzNumeric).
+TrackingGains GainsOf(const Scene& scene) {
+  TrackingGains gains;
+  const double hz = scene.Numeric(kDriveHzNumeric, gains.frequency_hz);
+  if (!(hz > 0) || !std::isfinite(hz)) {
+    throw SceneError("scene '" + scene.path() + "': numeric '" +
+                     kDriveHzNumeric + "' must be a frequency > 0 [Hz], got " +
+                     std::to_string(hz));
+  }
+  gains.frequency_hz = hz;
+  return gains;
 }
 
 }  // namespace
@@ -59,9 +74,11 @@ World::World(Scene scene, const WorldOptions& options)
     }
     roots = {options.character};
   }
+  const TrackingGains gains = GainsOf(scene_);
   for (const std::string& root : roots) {
     characters_.push_back(std::make_unique<MujocoCharacter>(&scene_, root));
     characters_.back()->SetMode(options.mode);
+    characters_.back()->gains() = gains;
     players_.push_back(std::make_unique<ClipPlayer>());
     stepper_.AddCharacter(characters_.back().get(), players_.back().get());
   }

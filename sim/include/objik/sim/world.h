@@ -38,12 +38,18 @@ struct WorldOptions {
 inline constexpr int kMinCharacterBodies = 8;
 std::vector<std::string> FindCharacterRoots(const Scene& scene);
 
+// Custom numeric of a scene: the natural frequency of its characters'
+// dynamic drive (TrackingGains::frequency_hz) [Hz], > 0; without it the
+// default.
+inline constexpr char kDriveHzNumeric[] = "objik_drive_hz";
+
 // Owns the scene and everything that runs on it. Not movable (adapters keep
 // pointers into it); use through std::unique_ptr.
 class World {
  public:
   // Loads a scene file. Throws SceneError (bad file, unknown --character,
-  // bad grip site, bad clip file: the message names it).
+  // bad grip site, bad clip file, bad objik_drive_hz: the message names
+  // it).
   static std::unique_ptr<World> Load(const std::string& path,
                                      const WorldOptions& options = {});
   // Builds on an already loaded scene.
