@@ -251,10 +251,10 @@ void Catcher::Decide(double t) {
       plan.primitive, plan.direction, -1, plan.variant);
   phase_ = proxy_id_ >= 0 ? CatchPhase::kReaching : CatchPhase::kRefused;
   if (proxy_id_ >= 0) refusal_ = CatchRefusal::kNone;
-  KeepPlannedFace(plan.schedule.t_catch);
+  KeepPlannedFace();
 }
 
-void Catcher::KeepPlannedFace(double t_catch) {
+void Catcher::KeepPlannedFace() {
   // a box's alternatives are named from the shoulder, and a tumbling box
   // swaps them on its way: the GRAB keeps the face and side checked at the
   // catch. (A cylinder's grip turns about its axis with the shoulder, not
@@ -262,7 +262,7 @@ void Catcher::KeepPlannedFace(double t_catch) {
   const ik::Primitive& p = object_->Primitives()[plan_.primitive];
   if (proxy_id_ < 0 || p.type != ik::PrimitiveType::kBox) return;
   const ik::Quat R_OW =
-      glm::conjugate(glm::normalize(fit_.Predict(t_catch).q_WO));
+      glm::conjugate(glm::normalize(fit_.Predict(plan_.schedule.t_catch).q_WO));
   framework_->SetGripReference(proxy_id_,
                                glm::normalize(R_OW * plan_.hand_long_W),
                                glm::normalize(R_OW * plan_.hand_back_W));

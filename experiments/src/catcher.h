@@ -209,8 +209,8 @@ class Catcher {
   // Keeps the furthest reason a decision refused the throw for.
   void Refused(CatchRefusal why);
   void Recheck(double t);
-  // Has the GRAB keep the grip planned at t_catch on a box's face.
-  void KeepPlannedFace(double t_catch);
+  // Has the GRAB keep the grip planned at the catch on a box's face.
+  void KeepPlannedFace();
   void MoveProxy(double t);
   // The proxy's offset toward the shoulder after the ride-down [m].
   ik::Vec3 DrawIn(double t, const ik::Vec3& p_WO) const;
