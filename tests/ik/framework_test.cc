@@ -23,8 +23,6 @@ using testing::FakeObject;
 using testing::HumanoidRigOptions;
 using testing::kDt;
 using testing::RunFor;
-using testing::SmallBook;
-using testing::Sphere;
 
 TEST(Framework, GrabClosesOnTheBallAndBecomesHold) {
   FakeCharacter rig = BuildHumanoidRig();
