@@ -117,7 +117,7 @@ void SetMetrics(const std::vector<CatchTrialResult>& rs, ResultSink* sink) {
       false_attempts += r.attempted ? 1 : 0;
     }
     if (r.closed) palm.push_back(r.palm_err_mm);
-    if (r.closed) rel.push_back(r.rel_speed_mps);
+    if (r.closed) rel.push_back(r.rel_speed_contact_mps);  // the judged one
     if (r.attempted) reaction.push_back(r.reaction_ms);
     if (std::isfinite(r.saturated_ms)) saturated.push_back(r.saturated_ms);
   }

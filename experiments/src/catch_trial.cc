@@ -108,6 +108,12 @@ bool AnySaturated(const sim::Scene& scene, const std::vector<int>& motors) {
 
 }  // namespace
 
+double RelativeSpeedAtContact(const ik::Vec3& v_palm, const ik::Vec3& v_WO,
+                              const ik::Vec3& w_W, const ik::Vec3& p_WO,
+                              const ik::Vec3& p_WC) {
+  return glm::length(v_palm - (v_WO + glm::cross(w_W, p_WC - p_WO)));
+}
+
 CatchTrials::CatchTrials(sim::World* world, const sim::ThrowOptions& throws,
                          uint64_t seed, const CatcherOptions& catcher,
                          ik::IkMethod method)
@@ -146,9 +152,9 @@ void CatchTrials::Close(Judge* judge, double t_release, CatchTrialResult* r) {
       glm::length(p_WO - thrower_.PathOf(r->thrown, t_release).PositionAt(t));
   r->rel_speed_mps = glm::length(v_palm - v_WO);
   r->rel_speed_contact_mps =
-      glm::length(v_palm - (v_WO + glm::cross(w_W, p_WC - p_WO)));
+      RelativeSpeedAtContact(v_palm, v_WO, w_W, p_WO, p_WC);
   r->caught = r->palm_err_mm <= 1e3 * kCatchTolerance_m &&
-              r->rel_speed_mps < kMaxRelativeSpeed_mps;
+              r->rel_speed_contact_mps < kMaxRelativeSpeed_mps;
   if (r->caught) {
     catcher_->TakeOver();
     judge->t_caught = world_->stepper().time();

@@ -18,9 +18,19 @@
 
 namespace objik::exp {
 
-// A catch counts only within these at the closing (issue 6 §4).
+// A catch counts only within these at the closing (issue 6 §4): the palm
+// on the object's contact point, and moving with it. The speed is the
+// palm's relative to the object's material at that point (v_O + ω × r),
+// the one the closing hand meets: a tumbling book's face moves up to
+// |ω| × 85 mm off its centre's velocity (CatchTrialResult::rel_speed_mps).
 inline constexpr double kCatchTolerance_m = 0.020;  // DLR's 2 cm
 inline constexpr double kMaxRelativeSpeed_mps = 1.0;
+
+// The speed of a palm moving at v_palm relative to the material point p_WC
+// of an object at p_WO moving at v_WO and turning at w_W [m/s].
+double RelativeSpeedAtContact(const ik::Vec3& v_palm, const ik::Vec3& v_WO,
+                              const ik::Vec3& w_W, const ik::Vec3& p_WO,
+                              const ik::Vec3& p_WC);
 // Success: caught and held this long (CONTRACT.md success_rate).
 inline constexpr double kHold_s = 0.5;
 // prediction_err_mm_p95_at_300ms: observations captured in the first
@@ -45,7 +55,7 @@ struct CatchTrialResult {
   bool attempted = false;      // the arm went for it
   bool aborted = false;        // ... and gave up before the closing
   bool closed = false;         // fingers closed (HasGrabbed on the proxy)
-  bool caught = false;         // within kCatchTolerance_m and speed
+  bool caught = false;         // within kCatchTolerance_m and the speed
   bool held = false;           // kept kHold_s after the catch
   double reaction_ms = NAN;    // release to the GRAB's start
   double catch_after_s = NAN;  // planned catch time after release
@@ -55,8 +65,8 @@ struct CatchTrialResult {
   double margin_mm = NAN;              // corridor margin of the committed plan
   double approach_cos = NAN;           // its palm normal vs the incoming object
   double palm_err_mm = NAN;            // palm vs object contact at the closing
-  double rel_speed_mps = NAN;          // palm vs object velocity at the closing
-  double rel_speed_contact_mps = NAN;  // vs the contact point's velocity
+  double rel_speed_mps = NAN;          // palm vs object centre at the closing
+  double rel_speed_contact_mps = NAN;  // vs the contact point (judged)
   double deflection_mm = NAN;  // object off its free flight at the closing
                                // (it touched the hand or arm before)
   double proxy_err_mm = NAN;   // palm vs the proxy's contact at the closing

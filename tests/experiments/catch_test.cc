@@ -75,6 +75,22 @@ TEST(CatchTrials, CatchesAndHoldsABallInDynamicMode) {
 // hand on its path. (Before, the catcher went on fitting the observations
 // of the ball in the hand as a flight: the proxy turned with that fit, the
 // held arm jumped 73 mm in a step and the carried ball left the palm.)
+// The judged speed is the palm's relative to the object's material at the
+// contact: a palm riding with the face of a spinning book (10 rad/s, the
+// face 85 mm off the centre) moves with it, though 0.85 m/s off the
+// centre's velocity.
+TEST(CatchJudge, MeasuresTheSpeedAtTheContactOfASpinningObject) {
+  const ik::Vec3 v_WO(-5, 0, 1), w_W(0, 0, 10);
+  const ik::Vec3 p_WO(0.4, -0.2, 1.3), p_WC = p_WO + ik::Vec3(0.085, 0, 0);
+  const ik::Vec3 v_face = v_WO + ik::Vec3(0, 0.85, 0);
+  EXPECT_NEAR(RelativeSpeedAtContact(v_face, v_WO, w_W, p_WO, p_WC), 0, 1e-12);
+  EXPECT_NEAR(RelativeSpeedAtContact(v_WO, v_WO, w_W, p_WO, p_WC), 0.85, 1e-12);
+  // without spin the contact moves with the centre
+  EXPECT_NEAR(RelativeSpeedAtContact(v_WO + ik::Vec3(0.3, 0.4, 0), v_WO,
+                                     ik::Vec3(0.0), p_WO, p_WC),
+              0.5, 1e-12);
+}
+
 TEST(CatchTrials, HoldsTheCaughtBallInKinematicModeToo) {
   sim::WorldOptions options;
   options.mode = sim::DriveMode::kKinematic;
