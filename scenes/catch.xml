@@ -8,7 +8,10 @@
   shoulder (upper arm 0.3255 + forearm 0.2555 + ~0.09 to the palm point).
   Thrown objects (free bodies, objects/*.xml, centre of mass at the body
   origin): ball (grip_ball), bottle (grip_bottle, grip_neck), book
-  (grip_book), card (the keycard, grip_edge_card). The thrower
+  (grip_book), card (the keycard, grip_edge_card; here also
+  grip_edge_card_far, _right and _left on its other three edges: a card in
+  flight may be pinched at any edge, not only the one that overhangs the
+  book in table.xml). The thrower
   (sim/include/objik/sim/throws.h) teleports one to its release point 2-5 m
   in front (+x) by writing its free joint's qpos/qvel; between throws every
   object is parked back on the side table (its pose in this file = qpos0).
@@ -76,6 +79,11 @@
     </body>
     <body name="card" pos="-2.5 3.15 0.8304">
       <include file="objects/card.xml"/>
+      <!-- the other three edges (as grip_edge_card: site x along the edge,
+           size[0] its half length, site +y into the card) -->
+      <site name="grip_edge_card_far" type="box" pos="0 0.027 0" quat="0 0 0 1" size="0.0428 0.002 0.0008" group="4" rgba="0.1 0.9 0.2 0.5"/>
+      <site name="grip_edge_card_right" type="box" pos="0.0428 0 0" quat="0.7071068 0 0 0.7071068" size="0.027 0.002 0.0008" group="4" rgba="0.1 0.9 0.2 0.5"/>
+      <site name="grip_edge_card_left" type="box" pos="-0.0428 0 0" quat="0.7071068 0 0 -0.7071068" size="0.027 0.002 0.0008" group="4" rgba="0.1 0.9 0.2 0.5"/>
     </body>
   </worldbody>
 </mujoco>
