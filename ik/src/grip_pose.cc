@@ -7,7 +7,7 @@
 namespace objik::ik {
 namespace {
 
-// Row of a ranged pose in GripApertureTable, -1 for rigid poses.
+// Row of a sized pose in GripApertureTable, -1 for the others.
 int TableRow(GripPoseType type) {
   switch (type) {
     case GripPoseType::kCylinder:
@@ -83,6 +83,11 @@ GripPoseResult GripPoseJob::Run() const {
   if (data.rigid) {
     result.closed = data.closed;
     result.open = data.closed;
+    return result;
+  }
+  if (!data.sized) {
+    result.closed = data.closed;
+    result.open = data.open;
     return result;
   }
   const int row = TableRow(type);

@@ -10,8 +10,8 @@
 // target circle with every phalanx (sum of clearances minimal, none
 // negative), closed for the smallest and open for the largest supported
 // size; the aperture then grows monotonically along the lerp. Thumb, spread
-// and the rigid poses (edge pinch, pointing index, flat hand) are set by eye
-// within the humanoid's joint ranges.
+// and the unsized poses (edge pinch, pointing index, flat hand) are set by
+// eye within the humanoid's joint ranges.
 #include "objik/ik/grip_pose.h"
 
 namespace objik::ik {
@@ -43,17 +43,31 @@ GripPoseData MakeRigid(GripPoseType type, const HandPose& pose) {
   return data;
 }
 
+// Opens to `open` before it closes to `closed`, at every size.
+GripPoseData MakeUnsized(GripPoseType type, const HandPose& closed,
+                         const HandPose& open) {
+  GripPoseData data = MakeRigid(type, closed);
+  data.rigid = false;
+  data.open = open;
+  return data;
+}
+
 GripPoseData MakeRange(GripPoseType type, const HandPose& closed,
                        const HandPose& open, double closed_m, double open_m) {
   GripPoseData data;
   data.type = type;
   data.rigid = false;
+  data.sized = true;
   data.closed = closed;
   data.open = open;
   data.closed_aperture_m = closed_m;
   data.open_aperture_m = open_m;
   return data;
 }
+
+// The box grip's open pose (its widest edge, kBoxOpenAperture_m).
+constexpr HandPose kBoxOpen = {F(0, 0, 0, 40), F(8, 0, 38), F(6, 12, 32),
+                               F(8, 2, 32), F(74, 30, 22)};
 
 // Index 0..5 follows GripPoseType.
 const std::array<GripPoseData, 6>& AllPoses() {
@@ -73,13 +87,14 @@ const std::array<GripPoseData, 6>& AllPoses() {
       MakeRange(GripPoseType::kBox,
                 {F(20, 10, 20, 10), F(0, 42, 76), F(0, 54, 80), F(2, 34, 80),
                  F(18, 40, 28)},
-                {F(0, 0, 0, 40), F(8, 0, 38), F(6, 12, 32), F(8, 2, 32),
-                 F(74, 30, 22)},
-                kBoxClosedAperture_m, kBoxOpenAperture_m),
-      // edge: card pinched between the thumb pad and the side of the index
-      MakeRigid(GripPoseType::kEdge,
-                {F(20, 10, 15, 5), F(30, 40, 20), F(35, 45, 25), F(40, 50, 30),
-                 F(45, 55, 35)}),
+                kBoxOpen, kBoxClosedAperture_m, kBoxOpenAperture_m),
+      // edge: card pinched between the thumb pad and the side of the
+      // index; it opens as the box grip does for its widest edge (thesis
+      // §5.5: the card's fingers open before they close)
+      MakeUnsized(GripPoseType::kEdge,
+                  {F(20, 10, 15, 5), F(30, 40, 20), F(35, 45, 25),
+                   F(40, 50, 30), F(45, 55, 35)},
+                  kBoxOpen),
       // button: pointing index, the other fingers in a fist, thumb over them
       MakeRigid(GripPoseType::kButton,
                 {F(30, 30, 40, 20),

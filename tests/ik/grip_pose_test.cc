@@ -119,8 +119,7 @@ TEST(GripPose, WithoutATableLerpsByTheAuthoredApertures) {
 }
 
 TEST(GripPose, ButtonAndFlatAreRigidWithNoOpeningPhase) {
-  for (GripPoseType type :
-       {GripPoseType::kButton, GripPoseType::kFlat, GripPoseType::kEdge}) {
+  for (GripPoseType type : {GripPoseType::kButton, GripPoseType::kFlat}) {
     const GripPoseResult r = GripPoseJob{type, 0.05, &Table()}.Run();
     EXPECT_TRUE(r.rigid);
     for (int f = 0; f < kPoseFingers; ++f) {
@@ -132,6 +131,25 @@ TEST(GripPose, ButtonAndFlatAreRigidWithNoOpeningPhase) {
   EXPECT_DOUBLE_EQ(
       point[1].flex_deg[0] + point[1].flex_deg[1] + point[1].flex_deg[2],
       kButtonTiltDeg);
+}
+
+// SPEC §5: only button and flat have no opening phase; the edge's pinch
+// and its opening are the same at every size (SPEC §4 rule 4).
+TEST(GripPose, TheEdgeOpensBeforeItPinchesAtEverySize) {
+  const GripPoseData& data = GetGripPoseData(GripPoseType::kEdge);
+  for (double size : {0.0, 0.0008, 0.05}) {
+    const GripPoseResult r = GripPoseJob{GripPoseType::kEdge, size}.Run();
+    ASSERT_EQ(r.status, IkStatus::kOk);
+    EXPECT_FALSE(r.rigid);
+    for (int f = 0; f < kPoseFingers; ++f) {
+      EXPECT_EQ(r.closed[f].flex_deg, data.closed[f].flex_deg);
+      EXPECT_EQ(r.open[f].flex_deg, data.open[f].flex_deg);
+    }
+  }
+  // open: the thumb swung off the index (more palmar abduction) and the
+  // index less flexed than in the pinch
+  EXPECT_GT(data.open[0].abd_deg, data.closed[0].abd_deg + 20);
+  EXPECT_LT(data.open[1].flex_deg[1], data.closed[1].flex_deg[1]);
 }
 
 TEST(GripPose, ValidateRefusesNegativeOrNaNSizes) {

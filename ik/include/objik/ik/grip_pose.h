@@ -48,10 +48,14 @@ using HandPose = std::array<FingerAngles, kPoseFingers>;
 struct GripPoseData {
   GripPoseType type = GripPoseType::kFlat;
   bool rigid = true;  // button and flat: one pose, no opening phase
-  HandPose closed;    // maximally closed (rigid: the pose)
-  HandPose open;      // maximally open (rigid: equal to `closed`)
+  // The poses fit the primitive's size (cylinder, sphere, box). The edge's
+  // are the same at every size (SPEC §4 rule 4), but it opens before it
+  // pinches: only button and flat have no opening phase (SPEC §5).
+  bool sized = false;
+  HandPose closed;  // maximally closed (rigid: the pose; edge: the pinch)
+  HandPose open;    // maximally open (rigid: equal to `closed`)
   // Apertures the two poses enclose on the reference hand
-  // (HumanoidHandGeometry) [m]; 0 for rigid poses.
+  // (HumanoidHandGeometry) [m]; 0 for unsized poses.
   double closed_aperture_m = 0;
   double open_aperture_m = 0;
 };
