@@ -66,7 +66,7 @@ struct GraspResult {
   IkStatus status = IkStatus::kInvalidInput;
   GripPoseType pose = GripPoseType::kFlat;  // grip pose the primitive picks
   double size_m = 0;  // grip size value: cylinder/sphere diameter, box
-                      // shortest edge; 0 for the rigid edge/button poses
+                      // shortest edge; 0 for the unsized edge/button poses
   Vec3 p_WC{0.0};     // contact point (palm meets object), world [m]
   Vec3 hand_long_W{1, 0, 0};    // wrist → fingers
   Vec3 hand_back_W{0, 1, 0};    // out of the back of the hand, ⟂ long
