@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <glm/gtc/quaternion.hpp>
 
 #include "objik/ik/catch_grip.h"
 #include "objik/sim/errors.h"
@@ -321,7 +322,7 @@ void Catcher::MoveProxy(double t) {
   const double sigma = plan_.schedule.Sigma(t + options_.lead_s);
   const ik::TrajectoryState s = fit_.Predict(sigma);
   proxy_->SetPosition(s.p_WO + DrawIn(t, s.p_WO) + Lateral(t, sigma));
-  proxy_->SetRotation(glm::normalize(s.q_WO));
+  proxy_->SetRotation(ProxyRotation(t, s.q_WO));
   // the catch grip keeps facing the flight direction at the catch
   if (plan_.direction != 0) {
     proxy_->SetPrimitive(plan_.primitive,
@@ -329,6 +330,21 @@ void Catcher::MoveProxy(double t) {
                                          proxy_->Rotation(), plan_.back_W)
                              .primitive);
   }
+}
+
+ik::Quat Catcher::ProxyRotation(double t, const ik::Quat& q_WO) const {
+  const ik::Quat R_WO = glm::normalize(q_WO);
+  const ik::CatchSchedule& c = plan_.schedule;
+  const ik::PrimitiveType type = object_->Primitives()[plan_.primitive].type;
+  const bool turns =
+      type == ik::PrimitiveType::kBox || type == ik::PrimitiveType::kEdge;
+  if (!turns || t >= c.t_catch) return R_WO;
+  ik::Quat R_catch = glm::normalize(fit_.Predict(c.t_catch).q_WO);
+  if (glm::dot(R_catch, R_WO) < 0) R_catch = -R_catch;  // the shorter way
+  const double t0 = c.match() - options_.turn_share * (c.match() - c.t_arm);
+  const double span = c.t_catch - t0;
+  const double u = span > 0 ? std::clamp((t - t0) / span, 0.0, 1.0) : 1;
+  return glm::normalize(glm::slerp(R_catch, R_WO, u * u * (3 - 2 * u)));
 }
 
 void Catcher::AfterIk(double t) {

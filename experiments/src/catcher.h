@@ -26,6 +26,9 @@
 //   * a box's grip stays on the face and side planned at the catch
 //     (Framework::SetGripReference): the rules name its alternatives from
 //     the shoulder, and a tumbling box swaps them on its way there;
+//   * a box's or an edge's proxy keeps the rotation predicted at the catch
+//     (the one the grip check passed) until half the ramp is left, then
+//     turns to the object's own by the closing (turn_share);
 //   * the hand also runs lateral_m off the path on its back-of-hand side
 //     and closes in only once it moves with the object (over the match
 //     window, or longer where lateral_accel_mps2 needs), so the
@@ -119,6 +122,18 @@ struct CatcherOptions {
   // (55 ms) 69, at 60 (71 ms) 69; kinematic 84 and 83.
   double lateral_accel_mps2 = 100;
   double draw_in_s = 0.25;
+  // A box's or an edge's grip turns with the object, and the wrist takes it
+  // at the catch (the plan checks it there), not always earlier: a hand
+  // that turns with a tumbling object all the way waits at its wrist's
+  // limits and swings onto the grip late. The proxy holds the object's
+  // predicted rotation at the catch until this share of the ramp
+  // (t_arm .. t_match) is left, then turns to the object's rotation by the
+  // closing (slerp, smoothstep). Over seeds 1-3 (120 throws each, dynamic)
+  // with cylinders turning alike: 101 / 105 / 106 / 105 / 101 of 252 held
+  // at 0 / 0.25 / 0.5 / 0.75 / 1 (97 turning all the way); 0.5 without
+  // cylinders, 108. (A cylinder's grip turns about its axis with the
+  // shoulder, not with the object.)
+  double turn_share = 0.5;
   double give_up_s = 1.5;  // after release: stop watching [s]
   // No GRAB starts earlier after the release (the human reaction time the
   // catchable label assumes, sim::ThrowOptions::reaction_s) [s].
@@ -212,6 +227,8 @@ class Catcher {
   // Has the GRAB keep the grip planned at the catch on a box's face.
   void KeepPlannedFace();
   void MoveProxy(double t);
+  // The proxy's rotation at t for the object's predicted q_WO at σ(t).
+  ik::Quat ProxyRotation(double t, const ik::Quat& q_WO) const;
   // The proxy's offset toward the shoulder after the ride-down [m].
   ik::Vec3 DrawIn(double t, const ik::Vec3& p_WO) const;
   // The proxy's offset off the path before the match [m].

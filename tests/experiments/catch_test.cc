@@ -153,6 +153,57 @@ TEST(CatchTrials, ClosesTheSideGapOnlyOnceTheHandMovesWithTheBall) {
   EXPECT_TRUE(r.held);
 }
 
+// A box's proxy holds the rotation predicted at the catch (the one the grip
+// check passed) until half the ramp is left, then turns to the book's own
+// smoothly and has it at the closing. Seed 1's throw 3 is a book.
+TEST(CatchTrials, TurnsABoxWithTheObjectOnlyLate) {
+  sim::WorldOptions options;
+  options.mode = sim::DriveMode::kKinematic;
+  std::unique_ptr<sim::World> world = sim::World::Load(
+      std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml", options);
+  const CatcherOptions catcher;
+  CatchTrials trials(world.get(), sim::ThrowOptions{}, 1, catcher,
+                     ik::IkMethod::kAnalytic);
+  const auto plain = [](sim::Stepper* s) { s->Step(); };
+  for (int i = 0; i < 3; ++i) trials.RunNext(plain);
+  const auto angle_deg = [](const ik::Quat& a, const ik::Quat& b) {
+    return 2 * std::acos(std::min(1.0, std::abs(glm::dot(a, b)))) * 180 / M_PI;
+  };
+  double early_max = -1, last_off = -1, step_max = 0;
+  double turned_max = 0;  // the object's own turn while the proxy held
+  ik::Quat prev(0, 0, 0, 0);
+  const auto step = [&](sim::Stepper* s) {
+    s->Step();
+    const Catcher& c = *trials.catcher();
+    if (c.phase() != CatchPhase::kReaching) return;
+    const double t = s->time();
+    const ik::CatchSchedule& plan = c.plan().schedule;
+    const ik::Quat R = c.proxy()->Rotation();
+    const ik::Quat at_catch =
+        glm::normalize(c.fit().Predict(plan.t_catch).q_WO);
+    const ik::Quat own = glm::normalize(c.fit().Predict(plan.Sigma(t)).q_WO);
+    const double t0 =
+        plan.match() - catcher.turn_share * (plan.match() - plan.t_arm);
+    if (t < t0) {
+      early_max = std::max(early_max, angle_deg(R, at_catch));
+      turned_max = std::max(turned_max, angle_deg(own, at_catch));
+    }
+    if (prev.w != 0 || prev.x != 0) {
+      step_max = std::max(step_max, angle_deg(R, prev));
+    }
+    prev = R;
+    last_off = angle_deg(R, own);
+  };
+  const CatchTrialResult r = trials.RunNext(step);
+  ASSERT_EQ(r.object, "book");
+  ASSERT_TRUE(r.attempted);
+  EXPECT_GE(early_max, 0);
+  EXPECT_LT(early_max, 1e-3);
+  EXPECT_GT(turned_max, 10);  // the book does turn meanwhile
+  EXPECT_LT(last_off, 5);     // nearly its own rotation by the last step
+  EXPECT_LT(step_max, 5);     // and no jump on the way
+}
+
 // A throw run in pieces (Begin, Advance, End: the viewer's way) is the
 // throw RunNext runs: the same record, step for step.
 TEST(CatchTrials, AThrowInPiecesIsTheThrowRunNextRuns) {
