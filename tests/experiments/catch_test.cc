@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <glm/geometric.hpp>
 #include <sstream>
 #include <string>
@@ -25,6 +26,25 @@ std::unique_ptr<sim::World> DynamicCatchWorld() {
   options.mode = sim::DriveMode::kDynamic;
   return sim::World::Load(std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml",
                           options);
+}
+
+std::unique_ptr<sim::World> KinematicCatchWorld() {
+  sim::WorldOptions options;
+  options.mode = sim::DriveMode::kKinematic;
+  return sim::World::Load(std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml",
+                          options);
+}
+
+// A stepper callback that steps, then calls f(catcher, time) while the
+// catcher reaches.
+template <typename F>
+std::function<void(sim::Stepper*)> WhileReaching(const CatchTrials& trials,
+                                                 F f) {
+  return [&trials, f](sim::Stepper* s) mutable {
+    s->Step();
+    const Catcher& c = *trials.catcher();
+    if (c.phase() == CatchPhase::kReaching) f(c, s->time());
+  };
 }
 
 // The run's catcher (catch_experiment.cc): no lead, the joint drive's
@@ -92,10 +112,7 @@ TEST(CatchJudge, MeasuresTheSpeedAtTheContactOfASpinningObject) {
 }
 
 TEST(CatchTrials, HoldsTheCaughtBallInKinematicModeToo) {
-  sim::WorldOptions options;
-  options.mode = sim::DriveMode::kKinematic;
-  std::unique_ptr<sim::World> world = sim::World::Load(
-      std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml", options);
+  std::unique_ptr<sim::World> world = KinematicCatchWorld();
   CatchTrials trials(world.get(), sim::ThrowOptions{}, 1, CatcherOptions{},
                      ik::IkMethod::kAnalytic);
   const CatchTrialResult r = trials.RunNext([](sim::Stepper* s) { s->Step(); });
@@ -116,21 +133,14 @@ TEST(CatchTrials, HoldsTheCaughtBallInKinematicModeToo) {
 // hand at up to 0.6 m/s; kinematic catches of bottles and books touched a
 // finger 40-80 ms early and were knocked away.)
 TEST(CatchTrials, ClosesTheSideGapOnlyOnceTheHandMovesWithTheBall) {
-  sim::WorldOptions options;
-  options.mode = sim::DriveMode::kKinematic;
-  std::unique_ptr<sim::World> world = sim::World::Load(
-      std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml", options);
+  std::unique_ptr<sim::World> world = KinematicCatchWorld();
   const CatcherOptions catcher;
   CatchTrials trials(world.get(), sim::ThrowOptions{}, 1, catcher,
                      ik::IkMethod::kAnalytic);
   double ramp_gap_min = INFINITY, ramp_gap_max = 0, last_gap = INFINITY;
   int ramp_samples = 0;
-  const auto step = [&](sim::Stepper* s) {
-    s->Step();
-    const Catcher& c = *trials.catcher();
-    if (c.phase() != CatchPhase::kReaching) return;
-    // the proxy as this step's IK update placed it
-    const double t = s->time();
+  // the proxy as each step's IK update placed it
+  const auto step = WhileReaching(trials, [&](const Catcher& c, double t) {
     const ik::CatchSchedule& plan = c.plan().schedule;
     const ik::Vec3 on_path = c.fit().Predict(plan.Sigma(t)).p_WO;
     const double gap = glm::length(c.proxy()->Position() - on_path);
@@ -142,7 +152,7 @@ TEST(CatchTrials, ClosesTheSideGapOnlyOnceTheHandMovesWithTheBall) {
       ++ramp_samples;
     }
     last_gap = gap;
-  };
+  });
   const CatchTrialResult r = trials.RunNext(step);
   EXPECT_EQ(r.object, "ball");
   ASSERT_GT(r.approach_cos, 0);  // no extra clearance ahead of the ball
@@ -157,10 +167,7 @@ TEST(CatchTrials, ClosesTheSideGapOnlyOnceTheHandMovesWithTheBall) {
 // check passed) until half the ramp is left, then turns to the book's own
 // smoothly and has it at the closing. Seed 1's throw 3 is a book.
 TEST(CatchTrials, TurnsABoxWithTheObjectOnlyLate) {
-  sim::WorldOptions options;
-  options.mode = sim::DriveMode::kKinematic;
-  std::unique_ptr<sim::World> world = sim::World::Load(
-      std::string(OBJIK_SOURCE_DIR) + "/scenes/catch.xml", options);
+  std::unique_ptr<sim::World> world = KinematicCatchWorld();
   const CatcherOptions catcher;
   CatchTrials trials(world.get(), sim::ThrowOptions{}, 1, catcher,
                      ik::IkMethod::kAnalytic);
@@ -172,11 +179,7 @@ TEST(CatchTrials, TurnsABoxWithTheObjectOnlyLate) {
   double early_max = -1, last_off = -1, step_max = 0;
   double turned_max = 0;  // the object's own turn while the proxy held
   ik::Quat prev(0, 0, 0, 0);
-  const auto step = [&](sim::Stepper* s) {
-    s->Step();
-    const Catcher& c = *trials.catcher();
-    if (c.phase() != CatchPhase::kReaching) return;
-    const double t = s->time();
+  const auto step = WhileReaching(trials, [&](const Catcher& c, double t) {
     const ik::CatchSchedule& plan = c.plan().schedule;
     const ik::Quat R = c.proxy()->Rotation();
     const ik::Quat at_catch =
@@ -193,7 +196,7 @@ TEST(CatchTrials, TurnsABoxWithTheObjectOnlyLate) {
     }
     prev = R;
     last_off = angle_deg(R, own);
-  };
+  });
   const CatchTrialResult r = trials.RunNext(step);
   ASSERT_EQ(r.object, "book");
   ASSERT_TRUE(r.attempted);
