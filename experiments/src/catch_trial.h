@@ -31,6 +31,7 @@ inline constexpr double kMaxRelativeSpeed_mps = 1.0;
 double RelativeSpeedAtContact(const ik::Vec3& v_palm, const ik::Vec3& v_WO,
                               const ik::Vec3& w_W, const ik::Vec3& p_WO,
                               const ik::Vec3& p_WC);
+
 // Success: caught and held this long (CONTRACT.md success_rate).
 inline constexpr double kHold_s = 0.5;
 // prediction_err_mm_p95_at_300ms: observations captured in the first
