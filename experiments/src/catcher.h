@@ -93,7 +93,8 @@ struct CatcherOptions {
   // sharpens, so a small factor is enough: with 5 mm noise at 50 Hz and
   // 100 ms latency (seeds 1-3, 120 throws each) the dynamic catcher held
   // 52 / 57 / 63 / 64 of 252 catchable throws at 2.5 / 1.5 / 0.5 / 0, with
-  // no false attempt at any.
+  // no false attempt at any; at 0e493a2, 89 / 91 / 93 at 1 / 0.5 / 0. The
+  // half σ stays as a guard.
   double sigma_m = 0;
   double confidence_sigmas = 0.5;
   int min_observations = 3;      // before the first decision
