@@ -255,15 +255,23 @@ void Catcher::Decide(double t) {
   KeepPlannedFace();
 }
 
+bool Catcher::GripTurnsWithObject() const {
+  // a cylinder's grip turns about its axis with the shoulder, not with the
+  // object, and a sphere's catch grip faces the flight
+  const ik::PrimitiveType type = object_->Primitives()[plan_.primitive].type;
+  return type == ik::PrimitiveType::kBox || type == ik::PrimitiveType::kEdge;
+}
+
+ik::Quat Catcher::CatchRotation() const {
+  return glm::normalize(fit_.Predict(plan_.schedule.t_catch).q_WO);
+}
+
 void Catcher::KeepPlannedFace() {
   // a box's alternatives are named from the shoulder, and a tumbling box
   // swaps them on its way: the GRAB keeps the face and side checked at the
-  // catch. (A cylinder's grip turns about its axis with the shoulder, not
-  // with the object, and a sphere's catch grip faces the flight.)
-  const ik::Primitive& p = object_->Primitives()[plan_.primitive];
-  if (proxy_id_ < 0 || p.type != ik::PrimitiveType::kBox) return;
-  const ik::Quat R_OW =
-      glm::conjugate(glm::normalize(fit_.Predict(plan_.schedule.t_catch).q_WO));
+  // catch (an edge has one alternative: it keeps it)
+  if (proxy_id_ < 0 || !GripTurnsWithObject()) return;
+  const ik::Quat R_OW = glm::conjugate(CatchRotation());
   framework_->SetGripReference(proxy_id_,
                                glm::normalize(R_OW * plan_.hand_long_W),
                                glm::normalize(R_OW * plan_.hand_back_W));
@@ -335,11 +343,8 @@ void Catcher::MoveProxy(double t) {
 ik::Quat Catcher::ProxyRotation(double t, const ik::Quat& q_WO) const {
   const ik::Quat R_WO = glm::normalize(q_WO);
   const ik::CatchSchedule& c = plan_.schedule;
-  const ik::PrimitiveType type = object_->Primitives()[plan_.primitive].type;
-  const bool turns =
-      type == ik::PrimitiveType::kBox || type == ik::PrimitiveType::kEdge;
-  if (!turns || t >= c.t_catch) return R_WO;
-  ik::Quat R_catch = glm::normalize(fit_.Predict(c.t_catch).q_WO);
+  if (!GripTurnsWithObject() || t >= c.t_catch) return R_WO;
+  ik::Quat R_catch = CatchRotation();
   if (glm::dot(R_catch, R_WO) < 0) R_catch = -R_catch;  // the shorter way
   const double t0 = c.match() - options_.turn_share * (c.match() - c.t_arm);
   const double span = c.t_catch - t0;

@@ -225,6 +225,10 @@ class Catcher {
   // Keeps the furthest reason a decision refused the throw for.
   void Refused(CatchRefusal why);
   void Recheck(double t);
+  // Whether the committed grip turns with the object (box, edge).
+  bool GripTurnsWithObject() const;
+  // The object's predicted rotation at the committed catch.
+  ik::Quat CatchRotation() const;
   // Has the GRAB keep the grip planned at the catch on a box's face.
   void KeepPlannedFace();
   void MoveProxy(double t);
